@@ -9,10 +9,6 @@
 // unpacked FMU removed), its working folder holds nothing new but the run's own CSV (when a run got
 // as far as opening it), and the folder of the input files is unchanged. (The child's TMPDIR is
 // private so that the check is exact while other tests use /tmp at the same time.)
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
 #include <zlib.h>
 
 #include <gtest/gtest.h>
@@ -24,23 +20,18 @@
 #include <sstream>
 
 #include "robustness_support.hpp"
+#include "tests/support/child_process.hpp"
 #include "tests/tools/zip_builder.hpp"
 #include "tools/importer/temporary_folder.hpp"
-
-extern char** environ;
 
 namespace flexarm::robustness {
 namespace {
 
 namespace fs = std::filesystem;
+using flexarm::testing::ChildOptions;
+using flexarm::testing::ChildProcess;
+using flexarm::testing::ProcessResult;
 using master::testing::ZipBuilder;
-
-struct ProcessResult {
-  int exitStatus = -1;
-  int signal = 0;
-  std::string standardOutput;
-  std::string standardError;
-};
 
 std::string readText(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
@@ -78,37 +69,12 @@ class HostileFilesTest : public ::testing::Test {
 
   // flexarm arguments..., in the working folder, with TMPDIR = the private temporary folder.
   ProcessResult flexarm(const std::vector<std::string>& arguments) {
-    std::vector<std::string> all{FLEXARM_EXECUTABLE};
-    all.insert(all.end(), arguments.begin(), arguments.end());
-    std::vector<char*> argv;
-    for (auto& a : all) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    std::vector<std::string> environment;
-    for (char** e = environ; *e != nullptr; ++e)
-      if (std::strncmp(*e, "TMPDIR=", 7) != 0) environment.emplace_back(*e);
-    environment.push_back("TMPDIR=" + temporary().string());
-    std::vector<char*> envp;
-    for (auto& e : environment) envp.push_back(e.data());
-    envp.push_back(nullptr);
-    const fs::path out = captured() / "stdout.txt", err = captured() / "stderr.txt";
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
-    posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
-    posix_spawn_file_actions_addchdir_np(&actions, work().c_str());
-    pid_t pid = -1;
-    const int failed = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), envp.data());
-    posix_spawn_file_actions_destroy(&actions);
-    if (failed != 0) throw std::runtime_error("cannot start flexarm");
-    int status = 0;
-    waitpid(pid, &status, 0);
-    ProcessResult r;
-    if (WIFEXITED(status)) r.exitStatus = WEXITSTATUS(status);
-    if (WIFSIGNALED(status)) r.signal = WTERMSIG(status);
-    r.standardOutput = readText(out);
-    r.standardError = readText(err);
-    return r;
+    std::vector<std::string> commandLine{FLEXARM_EXECUTABLE};
+    commandLine.insert(commandLine.end(), arguments.begin(), arguments.end());
+    ChildOptions options;
+    options.workingFolder = work();
+    options.environment = {{"TMPDIR", temporary().string()}};
+    return ChildProcess(commandLine, captured(), options).wait();
   }
 
   // The run must fail cleanly, saying `expected`, and leave nothing behind but `allowedOutput` in
@@ -184,10 +150,10 @@ void writeZerosZip(const fs::path& file, const std::string& name, std::uint32_t 
   z.next_out = block.data();
   z.avail_out = static_cast<uInt>(block.size());
   if (deflate(&z, Z_FULL_FLUSH) != Z_OK || z.avail_in != 0) throw std::runtime_error("deflate");
-  block.resize(block.size() - z.avail_out);
+  const std::size_t produced = block.size() - z.avail_out;
   deflateEnd(&z);
   std::string data;
-  for (std::uint32_t i = 0; i < megabytes; ++i) data.append(reinterpret_cast<const char*>(block.data()), block.size());
+  for (std::uint32_t i = 0; i < megabytes; ++i) data.append(reinterpret_cast<const char*>(block.data()), produced);
   data.push_back('\x03');  // final fixed-Huffman block holding only end-of-block
   data.push_back('\x00');
   uLong crc = crc32(0L, Z_NULL, 0);
