@@ -35,9 +35,15 @@ function(flexarm_add_fmu id)
     $<$<NOT:$<BOOL:${FLEXARM_SANITIZE}>>:-static-libstdc++>
     $<$<NOT:$<BOOL:${FLEXARM_SANITIZE}>>:-static-libgcc>)
 
-  add_executable(${id}_md_gen ${fmu_dir}/md_gen_main.cpp ${fmu_dir}/this_fmu.cpp)
+  # md_gen's main() is the same for every FMU: compiled once, linked with each FMU's this_fmu.cpp.
+  if(NOT TARGET flexarm_md_gen_main)
+    add_library(flexarm_md_gen_main OBJECT ${fmu_dir}/md_gen_main.cpp)
+    target_link_libraries(flexarm_md_gen_main PUBLIC flexarm_fmu_documentation flexarm_md_xml PRIVATE flexarm_warnings)
+  endif()
+  add_executable(${id}_md_gen ${fmu_dir}/this_fmu.cpp)
   target_compile_definitions(${id}_md_gen PRIVATE FLEXARM_FMU_DEFINITION=${ARG_DEFINITION})
-  target_link_libraries(${id}_md_gen PRIVATE ${ARG_LIBS} flexarm_fmu_documentation flexarm_md_xml flexarm_warnings)
+  target_link_libraries(${id}_md_gen PRIVATE flexarm_md_gen_main ${ARG_LIBS} flexarm_fmu_documentation flexarm_md_xml
+                        flexarm_warnings)
 
   set(stage ${FLEXARM_FMU_STAGING_DIR}/${id})
   set(fmu ${FLEXARM_FMU_OUTPUT_DIR}/${id}.fmu)

@@ -1,3 +1,12 @@
+# Test code is compiled at -O1 in the optimised configurations: it is set-up and assertions, while
+# the code under test (the libraries and the packaged FMUs) keeps the build's own -O2. -O1 takes
+# a quarter less compile time over the hundred test sources, and changes no result (no fast-math:
+# GCC keeps IEEE semantics at every level, and Eigen's vector kernels are the same at -O1 and -O2).
+# GCC 12's -Wmaybe-uninitialized is wrong at -O1 inside Eigen's DenseStorage (the inlining that
+# proves the storage set is an -O2 pass); the library code keeps the warning at -O2.
+set(FLEXARM_TEST_OPTIMISATION $<$<CONFIG:Release,RelWithDebInfo,MinSizeRel>:-O1>
+    $<$<AND:$<CONFIG:Release,RelWithDebInfo,MinSizeRel>,$<CXX_COMPILER_ID:GNU>>:-Wno-maybe-uninitialized>)
+
 # One precompiled header for every test executable (GoogleTest, Eigen's dense solvers, the common
 # standard headers), built once by flexarm_test_pch and reused: parsing them took a third of the
 # compile time of each of the hundred test sources. GCC only; a header the PCH cannot serve is
@@ -6,6 +15,7 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND NOT TARGET flexarm_test_pch)
   add_executable(flexarm_test_pch ${PROJECT_SOURCE_DIR}/tests/test_pch_anchor.cpp)
   target_link_libraries(flexarm_test_pch PRIVATE Eigen3::Eigen GTest::gtest GTest::gtest_main flexarm_warnings)
   target_include_directories(flexarm_test_pch PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_options(flexarm_test_pch PRIVATE ${FLEXARM_TEST_OPTIMISATION})
   target_precompile_headers(flexarm_test_pch PRIVATE
     <gtest/gtest.h> <Eigen/Dense> <Eigen/Eigenvalues>
     <algorithm> <cmath> <cstdint> <filesystem> <fstream> <functional> <map> <memory> <optional>
@@ -19,6 +29,7 @@ function(flexarm_add_test name)
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main flexarm_warnings)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_options(${name} PRIVATE ${FLEXARM_TEST_OPTIMISATION})
   if(TARGET flexarm_test_pch)
     target_precompile_headers(${name} REUSE_FROM flexarm_test_pch)
     # The PCH is C++; a C source in a test (the C-compatibility checks) compiles without it.

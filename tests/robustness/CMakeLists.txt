@@ -5,18 +5,22 @@
 get_property(robustness_fmu_ids GLOBAL PROPERTY FLEXARM_FMUS)
 find_package(ZLIB REQUIRED)  # the hand-made zip bomb of hostile_files_test
 
-# flexarm_add_robustness_test(<name> [LIBS <targets>] [SOURCES <more files>] [TIMEOUT s])
-# Every test here opens the packaged project FMUs; some also run the flexarm program.
+# flexarm_add_robustness_test(<name> [RUNS_FLEXARM] [LIBS <targets>] [SOURCES <more files>] [TIMEOUT s])
+# Every test here opens the packaged project FMUs; those marked RUNS_FLEXARM also run the flexarm
+# program (only they depend on it, so that the sanitizer build of the API fuzzing does not compile
+# the master and the checker).
 function(flexarm_add_robustness_test name)
-  cmake_parse_arguments(ARG "" "TIMEOUT" "LIBS;SOURCES" ${ARGN})
+  cmake_parse_arguments(ARG "RUNS_FLEXARM" "TIMEOUT" "LIBS;SOURCES" ${ARGN})
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 300)
   endif()
   flexarm_add_test(${name} SOURCES ${name}.cpp ${ARG_SOURCES} LIBS flexarm_importer ${ARG_LIBS} Threads::Threads
                    LABELS robustness TIMEOUT ${ARG_TIMEOUT})
-  target_compile_definitions(${name} PRIVATE
-    "FLEXARM_EXECUTABLE=\"$<TARGET_FILE:flexarm>\"" "FLEXARM_SCENARIO_DIR=\"${FLEXARM_SCENARIO_DIR}\"")
-  add_dependencies(${name} flexarm)
+  if(ARG_RUNS_FLEXARM)
+    target_compile_definitions(${name} PRIVATE
+      "FLEXARM_EXECUTABLE=\"$<TARGET_FILE:flexarm>\"" "FLEXARM_SCENARIO_DIR=\"${FLEXARM_SCENARIO_DIR}\"")
+    add_dependencies(${name} flexarm)
+  endif()
   foreach(id ${robustness_fmu_ids})
     add_dependencies(${name} ${id}_fmu)
   endforeach()
@@ -27,10 +31,10 @@ flexarm_add_robustness_test(fmu_api_fuzz_test LIBS flexarm_fmu_core TIMEOUT 900)
 # and threads are measured in the ordinary build: ASan's shadow memory and quarantine make resident
 # memory meaningless, and TSan, not ASan, is the tool for races.
 if(NOT FLEXARM_SANITIZE)
-  flexarm_add_robustness_test(hostile_files_test LIBS ZLIB::ZLIB
+  flexarm_add_robustness_test(hostile_files_test RUNS_FLEXARM LIBS ZLIB::ZLIB
     SOURCES ${PROJECT_SOURCE_DIR}/tests/tools/zip_builder.cpp)
   flexarm_add_robustness_test(instance_cycles_memory_test TIMEOUT 600)
-  flexarm_add_robustness_test(concurrent_systems_test LIBS flexarm_master TIMEOUT 900)
+  flexarm_add_robustness_test(concurrent_systems_test RUNS_FLEXARM LIBS flexarm_master TIMEOUT 900)
 endif()
 
 # Leaks under valgrind memcheck (not in sanitizer builds: ASan and valgrind exclude each other).
