@@ -2,6 +2,9 @@
 // and one line on stderr when its own inputs are unusable.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <iostream>
+
 #include "check_test_support.hpp"
 #include "tests/master/subprocess.hpp"
 
@@ -20,8 +23,13 @@ TEST(CheckExecutable, AProjectFmuWithItsCrossCheckSetExitsWithZero) {
        crossCheckFile("BangBangTorque", "_ref.csv").string()},
       scratch.path());
   EXPECT_EQ(result.exitStatus, 0) << result.standardOutput << result.standardError;
-  EXPECT_NE(result.standardOutput.find(
-                "flexarm check: BangBangTorque.fmu: passed: 0 errors, 0 warnings, 0 infos; result comparison passed"),
+  // Without the schema folder the one finding is the info that says the schema check was skipped.
+  std::error_code ignored;
+  const bool schemaFound = std::filesystem::is_regular_file(defaultSchemaFolder() / "fmi2ModelDescription.xsd", ignored);
+  const std::string infos = schemaFound ? "0 infos" : "1 infos";
+  if (!schemaFound) std::cout << "no FMI 2.0 schema at " << defaultSchemaFolder() << ": expecting its 'skipped' info\n";
+  EXPECT_NE(result.standardOutput.find("flexarm check: BangBangTorque.fmu: passed: 0 errors, 0 warnings, " + infos +
+                                       "; result comparison passed"),
             std::string::npos)
       << result.standardOutput;
 }

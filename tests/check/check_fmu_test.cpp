@@ -94,7 +94,11 @@ TEST(CheckFmu, TheDahlquistFmuOnlyLetsAGetterThroughBeforeInitialisation) {
 TEST(CheckFmu, AMissingFunctionIsNamed) {
   const CheckReport report = checkFmu(dataFmu("dahlquist_without_cancel_step"));
   EXPECT_EQ(errorRules(report), Rules{"required-functions"}) << shown(report);
-  EXPECT_NE(report.findings.front().message.find("does not export fmi2CancelStep"), std::string::npos);
+  // (Not the first finding: without the schema folder an info saying so comes first.)
+  const auto missing = std::find_if(report.findings.begin(), report.findings.end(),
+                                    [](const Finding& f) { return f.rule == "required-functions"; });
+  ASSERT_NE(missing, report.findings.end()) << shown(report);
+  EXPECT_NE(missing->message.find("does not export fmi2CancelStep"), std::string::npos) << shown(report);
 }
 
 TEST(CheckFmu, AWrongVersionStringIsTheVersionRule) {
@@ -122,7 +126,7 @@ TEST(CheckFmu, AModelExchangeOnlyFmuLacksCoSimulation) {
 TEST(CheckFmu, AnFmuWithoutItsBinaryIsTheBinaryRule) {
   const CheckReport report = checkFmu(dataFmu("dahlquist_without_binary"));
   EXPECT_EQ(errorRules(report), Rules{"binary-present"}) << shown(report);
-  EXPECT_EQ(report.findings.front().location, "entry 'binaries/linux64/dahlquist.so'");
+  EXPECT_NE(findingOf(report, "binary-present", "entry 'binaries/linux64/dahlquist.so'"), nullptr) << shown(report);
 }
 
 // ---- The rogue Dahlquist variants (tests/check/rogue) -----------------------------------------
