@@ -534,16 +534,22 @@ class ApiFuzzer {
     check("fmi2SetupExperiment", s, t, before);
   }
 
+  // One call of a value-array function: one time in 8 with NULL arrays and a huge count (and
+  // half of those NULL references too), otherwise `call` with real arrays; checked either way.
+  template <class Function, class Call>
+  void arrayCall(const char* name, Function function, Call call) {
+    const Target t = target();
+    const std::size_t before = messagesOf(t);
+    const fmi2Status s =
+        chance(8) ? function(t.c, chance(50) ? nullptr : fixedReferences_, hugeCount(), nullptr) : call(t);
+    check(name, s, t, before);
+  }
+
   template <class T, class Fill>
   void setValues(const char* name, int type, fmi2Status (*function)(fmi2Component, const fmi2ValueReference[],
                                                                     size_t, const T[]),
                  Fill fill) {
-    const Target t = target();
-    const std::size_t before = messagesOf(t);
-    fmi2Status s;
-    if (chance(8)) {
-      s = function(t.c, chance(50) ? nullptr : fixedReferences_, hugeCount(), nullptr);
-    } else {
+    arrayCall(name, function, [&](const Target& t) {
       const std::size_t n = count();
       std::vector<fmi2ValueReference> vr(n);
       std::vector<T> values(n);
@@ -551,9 +557,8 @@ class ApiFuzzer {
         vr[i] = valueReference(type);
         values[i] = fill(variableFor(type, vr[i]));
       }
-      s = function(t.c, n > 0 && chance(5) ? nullptr : vr.data(), n, values.data());
-    }
-    check(name, s, t, before);
+      return function(t.c, n > 0 && chance(5) ? nullptr : vr.data(), n, values.data());
+    });
   }
 
   void setReal() {
@@ -583,17 +588,12 @@ class ApiFuzzer {
   template <class T>
   void getValues(const char* name, int type,
                  fmi2Status (*function)(fmi2Component, const fmi2ValueReference[], size_t, T[])) {
-    const Target t = target();
-    const std::size_t before = messagesOf(t);
-    fmi2Status s;
-    if (chance(8)) {
-      s = function(t.c, chance(50) ? nullptr : fixedReferences_, hugeCount(), nullptr);
-    } else {
+    arrayCall(name, function, [&](const Target& t) {
       const std::size_t n = count();
       std::vector<fmi2ValueReference> vr(n);
       std::vector<T> values(n);
       for (std::size_t i = 0; i < n; ++i) vr[i] = valueReference(type);
-      s = function(t.c, vr.data(), n, n > 0 && chance(5) ? nullptr : values.data());
+      const fmi2Status s = function(t.c, vr.data(), n, n > 0 && chance(5) ? nullptr : values.data());
       if constexpr (std::is_same_v<T, fmi2String>) {
         if (s == fmi2OK) {
           for (std::size_t i = 0; i < n; ++i) {
@@ -606,8 +606,8 @@ class ApiFuzzer {
           }
         }
       }
-    }
-    check(name, s, t, before);
+      return s;
+    });
   }
 
   void getReal() { getValues<fmi2Real>("fmi2GetReal", 0, f_.getReal); }
