@@ -22,6 +22,8 @@ option(FLEXARM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 option(FLEXARM_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; tools/setup.sh --fuzz)" OFF)
 option(FLEXARM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(FLEXARM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+set(FLEXARM_PREBUILT_CORE_DIR "" CACHE PATH
+    "An ordinary build folder whose flexarm_model and flexarm_control this build links instead of compiling them (cmake/flexarm_prebuilt_core.cmake)")
 set(FLEXARM_FMI2_SCHEMA_DIR "${CMAKE_SOURCE_DIR}/../shared/fmi2-schema" CACHE PATH
     "Folder with the official FMI 2.0 XSD files (used by the schema checks when it exists)")
 
@@ -54,6 +56,7 @@ if(FLEXARM_FUZZ)
 endif()
 
 include(cmake/flexarm_fmu.cmake)
+include(cmake/flexarm_prebuilt_core.cmake)
 
 add_subdirectory(model)
 add_subdirectory(controllers)

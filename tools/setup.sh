@@ -9,14 +9,18 @@
 #               sanitizers, then each libFuzzer target for --fuzz-seconds (default 30) from its
 #               seed corpus; a crash fails and its input is left in build-sanitize/fuzz/.
 #               --scope parsers: only the modelDescription and .ssd parsers' fuzz targets.
+#               --core-from DIR: link the numerical core (model/, controllers/) uninstrumented
+#               from the ordinary build in DIR (brought up to date first) instead of compiling
+#               it again under the sanitizers; everything else is instrumented (CI: 4 min less).
 # Options: --build-dir DIR (default: build/ or build-sanitize/ in the source tree), --jobs N,
-#          --fuzz-seconds S, --scope all|parsers.
+#          --fuzz-seconds S, --scope all|parsers, --core-from DIR.
 set -euo pipefail
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build="${FLEXARM_BUILD_DIR:-}"
 fuzz_seconds=30
 scope=all
+core_from=
 mode=run
 jobs=$(nproc 2>/dev/null || echo 2)
 while [ $# -gt 0 ]; do
@@ -26,13 +30,19 @@ while [ $# -gt 0 ]; do
     --fuzz-seconds) fuzz_seconds="$2"; shift ;;
     --scope) scope="$2"; shift
       case "$scope" in all|parsers) ;; *) echo "setup.sh: --scope is all or parsers, not '$scope'" >&2; exit 2 ;; esac ;;
+    --core-from) core_from=$(cd "$2" 2>/dev/null && pwd) ||
+                   { echo "setup.sh: --core-from needs an existing build folder, not '$2'" >&2; exit 2; }; shift ;;
     --build-dir) build="$2"; shift ;;
     --jobs) jobs="$2"; shift ;;
-    -h|--help) sed -n '2,14p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,17p' "$0"; exit 0 ;;
     *) echo "setup.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
   shift
 done
+if [ -n "$core_from" ] && [ "$mode" != sanitize ]; then
+  echo "setup.sh: --core-from goes with --sanitize (it names the ordinary build whose core the sanitizer build links)" >&2
+  exit 2
+fi
 
 packages=(cmake make g++ binutils pkg-config libeigen3-dev libsundials-dev libxml2-dev libxml2-utils libzip-dev
           libgtest-dev libgmock-dev libbenchmark-dev zip unzip valgrind zlib1g-dev)
@@ -61,8 +71,10 @@ if [ "$mode" = sanitize ]; then
   # suite (the ordinary build runs that): --scope all is the FMI API fuzzing of every packaged FMU
   # and the three libFuzzer targets; --scope parsers only the description and .ssd parsers'
   # targets, which do not need the Eigen-heavy model and controllers (CI's 2-core budget).
+  # The prebuilt core must match the sources: its own build brings it up to date (a no-op when it is).
+  [ -n "$core_from" ] && cmake --build "$core_from" -j "$jobs" --target flexarm_model flexarm_control >/dev/null
   CC=clang CXX=clang++ cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -DNDEBUG" \
-    "-DCMAKE_C_FLAGS_RELEASE=-O1 -DNDEBUG" -DFLEXARM_SANITIZE=ON -DFLEXARM_FUZZ=ON \
+    "-DCMAKE_C_FLAGS_RELEASE=-O1 -DNDEBUG" -DFLEXARM_SANITIZE=ON -DFLEXARM_FUZZ=ON "-DFLEXARM_PREBUILT_CORE_DIR=$core_from" \
     -DFLEXARM_BUILD_BENCHMARKS=OFF "-DFLEXARM_TEST_FOLDERS=robustness;fuzz" >/dev/null
   export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
   if [ "$scope" = all ]; then
