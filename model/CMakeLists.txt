@@ -1,4 +1,8 @@
 # model/: the physics core (Eigen, SUNDIALS CVODE). Knows nothing of FMI.
+if(FLEXARM_PREBUILT_CORE_DIR)  # linked from an ordinary build (cmake/flexarm_prebuilt_core.cmake)
+  flexarm_import_core_library(flexarm_model model LINKS Eigen3::Eigen SUNDIALS::cvode_static)
+  return()
+endif()
 add_library(flexarm_model STATIC
   arm_parameters.cpp
   beam_element.cpp
