@@ -462,7 +462,10 @@ void Instance::restoreState(const std::vector<std::uint8_t>& bytes) {
       case md::VariableType::String: previous[i].string = slave_->getString(i); break;
     }
   }
-  // The slave rebuilds its model from the restored parameters; if it refuses, put them back.
+  // The slave rebuilds its model from the restored parameters; if it refuses, put them back. Its
+  // own bytes from before are kept to undo a restore that the calling-state check below refuses.
+  StateWriter slaveBefore;
+  slave_->saveState(slaveBefore);
   apply(values);
   try {
     StateReader slaveReader(slaveBytes.data(), slaveBytes.size());
@@ -471,6 +474,16 @@ void Instance::restoreState(const std::vector<std::uint8_t>& bytes) {
   } catch (...) {
     apply(previous);
     throw;
+  }
+  // A calling state after initialisation needs a slave that went through exitInitialization. Only
+  // forged or corrupted bytes pair them otherwise (the API fuzzing under UBSan found a plant
+  // stepped on an empty state vector so), and no slave is left to step on what it never built.
+  if ((saved == CallState::StepComplete || saved == CallState::Terminated) && !slave_->initialized()) {
+    apply(previous);
+    StateReader undo(slaveBefore.data().data(), slaveBefore.data().size());
+    slave_->restoreState(undo);
+    throw Error(ErrorCode::Parse, std::string("FMU state: the calling state is ") + toString(saved) +
+                                      " but the FMU's model part is from before initialisation");
   }
   state_ = saved;
   time_ = time;

@@ -61,6 +61,10 @@ class Slave {
   virtual void saveState(StateWriter& writer) const = 0;
   // Restores what saveState wrote, atomically: on a throw the slave is unchanged.
   virtual void restoreState(StateReader& reader) = 0;
+  // Whether the slave holds what exitInitialization builds (its model, design or converters), so
+  // that doStep can run. The instance refuses a restored FMU state whose calling state is after
+  // initialisation while the slave's part is from before it (forged or corrupted bytes).
+  virtual bool initialized() const = 0;
   // d(unknown)/d(known) at the current point, by table index; throws Unsupported when the slave
   // cannot give it (and its FMU then declares providesDirectionalDerivative = false).
   virtual double partialDerivative(std::size_t unknownIndex, std::size_t knownIndex) const {

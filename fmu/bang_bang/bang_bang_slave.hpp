@@ -24,6 +24,8 @@ class BangBangSlave final : public SlaveWithVariables<BangBangVariables> {
   void reset() override;
   void saveState(StateWriter& writer) const override { writer.f64(time_); }
   void restoreState(StateReader& reader) override { time_ = reader.f64(); }
+  // The torque is a function of time and the parameters: there is nothing to build.
+  bool initialized() const override { return true; }
 
  private:
   model::BangBangTorque profile() const;

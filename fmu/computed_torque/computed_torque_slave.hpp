@@ -47,6 +47,7 @@ class ComputedTorqueSlave final : public SlaveWithVariables<ComputedTorqueVariab
   void reset() override;
   void saveState(StateWriter& writer) const override;
   void restoreState(StateReader& reader) override;
+  bool initialized() const override { return time_.initialized; }
 
  private:
   const control::ComputedTorqueDesign& design();

@@ -59,6 +59,7 @@ class LqrSlave final : public SlaveWithVariables<LqrVariables> {
   void reset() override;
   void saveState(StateWriter& writer) const override;
   void restoreState(StateReader& reader) override;
+  bool initialized() const override { return time_.initialized; }
 
  private:
   control::LqgController& controller();  // designed from the current parameters (cached)

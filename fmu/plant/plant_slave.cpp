@@ -268,12 +268,8 @@ void PlantSlave::exitInitialization() {
 }
 
 void PlantSlave::doStep(double, double stepSize) {
-  // Only reachable through a restored FMU state whose bytes were forged to pair a step-complete
-  // phase with a plant from before initialisation (found by the API fuzzing under UBSan: Eigen's
-  // product on the empty state binds a null reference).
-  if (!initialized_ || !model_ || state_.size() != model_->arm->stateSize())
-    throw Error(ErrorCode::InvalidState, "fmi2DoStep: the plant holds no initialised state (a restored FMU state from "
-                                         "before initialisation cannot be stepped)");
+  // Initialised here: the instance steps only after exitInitialization or after restoring a state
+  // whose plant part is initialised (Instance::restoreState refuses any other pairing).
   rollback_ = state_;  // same size: no allocation
   try {
     model_->stepper->advance(state_, vars_.torque, stepSize);

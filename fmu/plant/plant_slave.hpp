@@ -65,6 +65,7 @@ class PlantSlave final : public SlaveWithVariables<PlantVariables> {
   void reset() override;
   void saveState(StateWriter& writer) const override;
   void restoreState(StateReader& reader) override;
+  bool initialized() const override { return initialized_; }
   double partialDerivative(std::size_t unknownIndex, std::size_t knownIndex) const override;
 
  private:

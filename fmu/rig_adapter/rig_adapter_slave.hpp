@@ -58,6 +58,7 @@ class RigAdapterSlave final : public SlaveWithVariables<RigAdapterVariables> {
   void reset() override;
   void saveState(StateWriter& writer) const override;
   void restoreState(StateReader& reader) override;
+  bool initialized() const override { return time_.initialized; }
 
  private:
   model::RigConfiguration configuration() const;

@@ -42,6 +42,11 @@ struct MessageLog {
       if (m.message.find(text) != std::string::npos) return true;
     return false;
   }
+  std::string text() const {  // every message, one per line, for a failure's explanation
+    std::string all;
+    for (const auto& m : messages) all += m.message + "\n";
+    return all;
+  }
 };
 
 inline void recordMessage(fmi2ComponentEnvironment environment, fmi2String instanceName, fmi2Status status,

@@ -32,6 +32,7 @@ class GainSlave final : public SlaveWithVariables<V> {
   void reset() override { vars_ = V{}; }
   void saveState(StateWriter&) const override {}
   void restoreState(StateReader&) override {}
+  bool initialized() const override { return true; }  // stateless: y = k u
 };
 
 }  // namespace

@@ -50,6 +50,7 @@ class IntegratorSlave final : public SlaveWithVariables<V> {
     x_ = x;
     initialized_ = initialized != 0.0;
   }
+  bool initialized() const override { return initialized_; }
 
  private:
   double x_ = 0.0;

@@ -53,6 +53,7 @@ class SourceSlave final : public SlaveWithVariables<V> {
   }
   void saveState(StateWriter& writer) const override { writer.f64(time_); }
   void restoreState(StateReader& reader) override { time_ = reader.f64(); }
+  bool initialized() const override { return true; }  // a function of time: nothing to build
 
  private:
   double time_ = 0.0;
