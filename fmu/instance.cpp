@@ -462,28 +462,33 @@ void Instance::restoreState(const std::vector<std::uint8_t>& bytes) {
       case md::VariableType::String: previous[i].string = slave_->getString(i); break;
     }
   }
-  // The slave rebuilds its model from the restored parameters; if it refuses, put them back. Its
-  // own bytes from before are kept to undo a restore that the calling-state check below refuses.
+  // The slave rebuilds its model from the restored parameters; if it refuses, put them back. A
+  // refusal after the slave has taken its part (bytes left over, or the calling-state check below)
+  // also puts the slave back, from its own bytes of before: a refused state changes nothing.
   StateWriter slaveBefore;
   slave_->saveState(slaveBefore);
   apply(values);
+  bool slaveRestored = false;
   try {
     StateReader slaveReader(slaveBytes.data(), slaveBytes.size());
     slave_->restoreState(slaveReader);
+    slaveRestored = true;
     slaveReader.expectEnd();
+    // A calling state after initialisation needs a slave that went through exitInitialization.
+    // Only forged or corrupted bytes pair them otherwise, and no slave is to step on what it never
+    // built. (The API fuzzing under ASan found the trailing-bytes case: a plant part from before
+    // initialisation with bytes after it was taken, then refused, and the plant, left in the
+    // step-complete instance, was stepped on an empty state vector.)
+    if ((saved == CallState::StepComplete || saved == CallState::Terminated) && !slave_->initialized())
+      throw Error(ErrorCode::Parse, std::string("FMU state: the calling state is ") + toString(saved) +
+                                        " but the FMU's model part is from before initialisation");
   } catch (...) {
     apply(previous);
+    if (slaveRestored) {
+      StateReader undo(slaveBefore.data().data(), slaveBefore.data().size());
+      slave_->restoreState(undo);
+    }
     throw;
-  }
-  // A calling state after initialisation needs a slave that went through exitInitialization. Only
-  // forged or corrupted bytes pair them otherwise (the API fuzzing under UBSan found a plant
-  // stepped on an empty state vector so), and no slave is left to step on what it never built.
-  if ((saved == CallState::StepComplete || saved == CallState::Terminated) && !slave_->initialized()) {
-    apply(previous);
-    StateReader undo(slaveBefore.data().data(), slaveBefore.data().size());
-    slave_->restoreState(undo);
-    throw Error(ErrorCode::Parse, std::string("FMU state: the calling state is ") + toString(saved) +
-                                      " but the FMU's model part is from before initialisation");
   }
   state_ = saved;
   time_ = time;
