@@ -8,7 +8,8 @@
 // byte 1 picks the instance's state before the restore (instantiated, initialisation mode,
 // initialised, stepped, terminated); the rest is the state.
 //
-// Properties: every call returns a valid status; a refused state leaves the instance able to
+// Properties: every call returns a valid status; a refused state changes nothing (the instance,
+// when it can still save its state, saves the same bytes as before) and leaves it able to
 // restore its own earlier state; an accepted state is a fixed point (saving it, restoring that and
 // saving again gives the same bytes), can be stepped from its time (any status, no crash, no
 // hang) and all its variables can be read.
@@ -34,6 +35,7 @@ bool valid(fmi2Status status) { return status >= fmi2OK && status <= fmi2Pending
 struct Prepared {
   InstancePtr instance;
   fmi2FMUstate state = nullptr;
+  std::vector<std::uint8_t> restoredBytes;  // what the instance saves right after restoring `state`
 };
 
 Prepared& prepared(int fmu, int preparation) {
@@ -43,6 +45,11 @@ Prepared& prepared(int fmu, int preparation) {
     p.instance = instantiate(definition(fmu));
     prepare(*p.instance, preparation);
     require(p.instance->getFmuState(&p.state) == fmi2OK, "save the prepared state");
+    require(p.instance->setFmuState(p.state) == fmi2OK, "the prepared state restores");
+    fmi2FMUstate again = nullptr;
+    require(p.instance->getFmuState(&again) == fmi2OK, "save the restored prepared state");
+    p.restoredBytes = serialized(*p.instance, again);
+    require(p.instance->freeFmuState(&again) == fmi2OK, "free a saved state");
   }
   return p;
 }
@@ -70,6 +77,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const fmi2Status set = i.setFmuState(state);
   require(valid(set), "fmi2SetFMUstate returns a status");
   if (set != fmi2OK) {
+    fmi2FMUstate now = nullptr;
+    if (i.getFmuState(&now) == fmi2OK) {  // refused (an error state cannot save)
+      require(serialized(i, now) == p.restoredBytes, "a refused state changes nothing");
+      require(i.freeFmuState(&now) == fmi2OK, "free a saved state");
+    }
     require(i.freeFmuState(&state) == fmi2OK, "free a refused state");
     require(i.setFmuState(p.state) == fmi2OK, "after a refused state the instance restores its own");
     return 0;
