@@ -11,7 +11,7 @@
 #               --scope parsers: only the modelDescription and .ssd parsers' fuzz targets.
 #               --core-from DIR: link the numerical core (model/, controllers/) uninstrumented
 #               from the ordinary build in DIR (brought up to date first) instead of compiling
-#               it again under the sanitizers; everything else is instrumented (CI: 4 min less).
+#               it again under the sanitizers; everything else is instrumented (CI: 5 min less).
 # Options: --build-dir DIR (default: build/ or build-sanitize/ in the source tree), --jobs N,
 #          --fuzz-seconds S, --scope all|parsers, --core-from DIR.
 set -euo pipefail
