@@ -462,17 +462,17 @@ void Instance::restoreState(const std::vector<std::uint8_t>& bytes) {
       case md::VariableType::String: previous[i].string = slave_->getString(i); break;
     }
   }
-  // The slave rebuilds its model from the restored parameters; if it refuses, put them back. A
-  // refusal after the slave has taken its part (bytes left over, or the calling-state check below)
-  // also puts the slave back, from its own bytes of before: a refused state changes nothing.
+  // The slave rebuilds its model from the restored parameters. On any refusal the parameters and
+  // the slave are put back, the slave from its own bytes of before: a refused state changes
+  // nothing, also when the slave refused half-way (the LQR slave's design of the restored
+  // parameters had already replaced its own: found by the fmu_state fuzz target), or when it took
+  // its part and the checks below refuse the whole.
   StateWriter slaveBefore;
   slave_->saveState(slaveBefore);
   apply(values);
-  bool slaveRestored = false;
   try {
     StateReader slaveReader(slaveBytes.data(), slaveBytes.size());
     slave_->restoreState(slaveReader);
-    slaveRestored = true;
     slaveReader.expectEnd();
     // A calling state after initialisation needs a slave that went through exitInitialization.
     // Only forged or corrupted bytes pair them otherwise, and no slave is to step on what it never
@@ -484,10 +484,8 @@ void Instance::restoreState(const std::vector<std::uint8_t>& bytes) {
                                         " but the FMU's model part is from before initialisation");
   } catch (...) {
     apply(previous);
-    if (slaveRestored) {
-      StateReader undo(slaveBefore.data().data(), slaveBefore.data().size());
-      slave_->restoreState(undo);
-    }
+    StateReader undo(slaveBefore.data().data(), slaveBefore.data().size());
+    slave_->restoreState(undo);
     throw;
   }
   state_ = saved;
