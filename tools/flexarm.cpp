@@ -19,6 +19,7 @@
 #include "tools/check/check_fmu.hpp"
 #include "tools/importer/fmu_package.hpp"
 #include "tools/master/cli.hpp"
+#include "tools/report/report_command.hpp"
 #include "tools/sweep/sweep_command.hpp"
 #include "tools/master/fmu_info.hpp"
 #include "tools/master/interrupt.hpp"
@@ -123,6 +124,11 @@ int checkCommand(const CheckCommand& command) {
 int main(int argc, char** argv) {
   try {
     const std::vector<std::string> arguments(argv + 1, argv + argc);
+    // `report` parses its own options (tools/report/report_command.hpp): the master's command
+    // line does not depend on the report built on it.
+    if (!arguments.empty() && arguments.front() == "report") {
+      return flexarm::report::runReportCommand({arguments.begin() + 1, arguments.end()});
+    }
     const Command command = parseCommandLine(arguments);
     if (const auto* help = std::get_if<HelpCommand>(&command)) {
       std::fputs(help->text.c_str(), stdout);

@@ -48,6 +48,8 @@ packages=(cmake make g++ binutils pkg-config libeigen3-dev libsundials-dev libxm
           libgtest-dev libgmock-dev libbenchmark-dev zip unzip valgrind zlib1g-dev)
 # Open MPI: `mpirun -n K flexarm sweep` (the MPI build, FLEXARM_WITH_MPI); not for the sanitizer build.
 [ "$mode" != sanitize ] && packages+=(libopenmpi-dev openmpi-bin)
+# matplotlib for Debian's /usr/bin/python3: `flexarm report` draws its figures with it.
+[ "$mode" != sanitize ] && packages+=(python3 python3-matplotlib)
 # The sanitizer and fuzzing build needs clang and its runtime libraries (libFuzzer, ASan, UBSan).
 [ "$mode" = sanitize ] && packages+=(clang libclang-rt-14-dev)
 missing=()

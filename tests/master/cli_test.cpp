@@ -126,7 +126,7 @@ TEST(Cli, InfoTakesOneFmu) {
 TEST(Cli, MistakesAreOneLineSayingWhereToLook) {
   EXPECT_EQ(error({}), "missing command; try 'flexarm --help'");
   EXPECT_EQ(error({"fly"}),
-            "unknown command 'fly'; the commands are run, sweep, pack, info and check (see 'flexarm --help')");
+            "unknown command 'fly'; the commands are run, sweep, report, pack, info and check (see 'flexarm --help')");
   EXPECT_EQ(error({"--fast"}), "unknown option '--fast' for 'flexarm' (see 'flexarm --help')");
   EXPECT_EQ(error({"run", "s.ssd", "--fast"}),
             "unknown option '--fast' for 'flexarm run' (see 'flexarm run --help')");

@@ -423,7 +423,7 @@ Command parseCommandLine(const std::vector<std::string>& arguments) {
     usageError("unknown option '" + command + "' for 'flexarm' (see 'flexarm --help')");
   }
   usageError("unknown command '" + command +
-             "'; the commands are run, sweep, pack, info and check (see 'flexarm --help')");
+             "'; the commands are run, sweep, report, pack, info and check (see 'flexarm --help')");
 }
 
 const std::string& mainUsage() {
@@ -435,6 +435,7 @@ const std::string& mainUsage() {
       "  run SYSTEM.ssd [options]   run a system and write its results as CSV\n"
       "  sweep SYSTEM.ssd [options] run a study: many cases of a system, a CSV row per case\n"
       "  pack SYSTEM.ssd [-o F.ssp] write the system and its FMUs and .ssv files as one .ssp\n"
+      "  report [--out DIR]         the model beside the seeds' figures: an HTML page of figures\n"
       "  info FMU                   describe an FMU: model, capabilities, variables\n"
       "  check FMU [options]        check an FMI 2.0 co-simulation FMU against the standard\n"
       "  help [COMMAND]             this text, or the help of a command\n"
