@@ -123,7 +123,7 @@ TEST(ModalAnalysis, SingleElementFrequenciesMatchTheSeedsSymbolicResults) {
   }
 }
 
-TEST(ModalAnalysis, OneAndThirtyTwoElementFrequenciesAreTheTabulatedFigures) {
+TEST(ModalAnalysis, OneEightAndThirtyTwoElementFrequenciesAreTheTabulatedFigures) {
   // Regression guards at the printed precision (half a unit: 0.005 Hz); the closed forms behind
   // them are the seed's eq 15 (one element, above) and the continuous beam (32 elements, above).
   const struct {
@@ -131,8 +131,10 @@ TEST(ModalAnalysis, OneAndThirtyTwoElementFrequenciesAreTheTabulatedFigures) {
     int elements;
     std::vector<double> hz;
   } table[] = {{0.0, 1, {14.36, 47.45}},
+               {0.0, 8, {13.31, 35.11, 64.86}},
                {0.0, 32, {13.31, 35.11, 64.82}},
                {0.02, 1, {12.36, 39.10}},
+               {0.02, 8, {11.42, 32.08, 59.09}},
                {0.02, 32, {11.42, 32.07, 59.07}}};
   for (const auto& row : table) {
     const Eigen::VectorXd f = feFrequencies(flexarm::test::rig(row.payload, row.elements));

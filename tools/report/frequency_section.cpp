@@ -2,6 +2,7 @@
 // (the seed's symbolic model, eq 16) and for the converged element count, from the plant FMU's
 // calculated parameters (`flexarm sweep --no-simulation`).
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "common/number_text.hpp"
@@ -69,7 +70,9 @@ Section frequencySection(const ReportContext& context, int& convergedElements) {
       row.push_back(f > 0.0 ? cell(f, 5) : "-");
       worst = std::max(worst, f > 0.0 ? std::abs(f - ref) / ref : INFINITY);
     }
-    row.push_back(std::isfinite(worst) ? percent(1.0 + worst, 1.0) : "mode 3 missing");
+    char text[32];
+    std::snprintf(text, sizeof text, "%.3f %%", 100.0 * worst);
+    row.push_back(std::isfinite(worst) ? std::string(text) : "mode 3 missing");
     convTable.rows.push_back(row);
     if (worst < kConvergenceTolerance && convergedElements == static_cast<int>(finest)) convergedElements = static_cast<int>(n);
   }

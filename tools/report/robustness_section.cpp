@@ -69,7 +69,9 @@ Section robustnessSection(const ReportContext& context) {
     figure.caption = std::string(c.id) == "lqr"
         ? "The LQR with its Kalman observer, designed on the 20 g arm reduced to the rigid mode and two flexible "
           "modes; spectral radius of the sampled loop with the full 8-element plant (saturation and quantisation "
-          "left out). Settling: into two encoder counts for good (blank: never within the run)."
+          "left out). Settling: into two encoder counts for good (blank: never within the run). Residual "
+          "vibration: peak-to-peak end-point deflection from t = 1 s on, so where the move lasts longer it "
+          "includes the move's own deflection."
         : "Computed torque with its bounded braking torque, planned on the 20 g arm, with the scenario's PD "
           "feedback (kp = 2 N m/rad, kd = 0.6 N m s/rad); spectral radius of that feedback's sampled loop "
           "(the feedforward does not enter it). Settling: into two encoder counts for good (blank: never within the run).";
