@@ -62,7 +62,7 @@ ModalGains modalGains(const model::FlexibleArm& arm, int modes) {
                                                 " is out of range: allowed 1 <= designModes <= " + std::to_string(available));
   const auto& m = arm.modes();
   const int wn = model::deflectionDof(arm.elementCount());
-  const double L = arm.parameters().length;
+  const double L = arm.parameters().tipRadius();  // L + r, the tip from the motor axis
   ModalGains g;
   g.omega = m.flexibleFrequenciesRadPerSecond().head(modes);
   g.product.resize(modes);

@@ -29,7 +29,7 @@ ReducedArmModel reduceArm(const model::FlexibleArm& arm, int flexibleModes) {
   out.B.tail(r) = phi.row(model::kHubAngleDof).transpose();  // phi_i(theta): the torque acts on theta
   // Output rows from the mode shapes at the hub and the tip.
   const int wn = model::deflectionDof(arm.elementCount());
-  const double L = arm.parameters().length;
+  const double L = arm.parameters().tipRadius();  // L + r, the tip from the motor axis
   const Eigen::RowVectorXd atHub = phi.row(model::kHubAngleDof);
   const Eigen::RowVectorXd atTipDeflection = phi.row(wn);
   const Eigen::RowVectorXd atTip = L * atHub + atTipDeflection;

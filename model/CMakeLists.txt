@@ -21,14 +21,16 @@ add_library(flexarm_model STATIC
   simulation.cpp
   gaussian_noise.cpp
   rig_devices.cpp
-  rig_adapter.cpp)
+  rig_adapter.cpp
+  compliant_drive.cpp
+  root_offset.cpp)
 # One translation unit per group (CMake unity build): every source here instantiates the same Eigen
 # products and decompositions (GEMM kernels, LU, the symmetric eigensolver), and compiling them once
 # per group instead of once per file cut this library's compile time by a third. Two groups keep
 # both cores busy; a source that does not need the others' Eigen set is its own group.
 set_target_properties(flexarm_model PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
 set_source_files_properties(arm_parameters.cpp beam_element.cpp structural_matrices.cpp modal_analysis.cpp
-  damping.cpp flexible_arm.cpp PROPERTIES UNITY_GROUP matrices)
+  damping.cpp flexible_arm.cpp compliant_drive.cpp root_offset.cpp PROPERTIES UNITY_GROUP matrices)
 set_source_files_properties(stepper.cpp zoh_stepper.cpp modal_zoh_stepper.cpp arm_integrator.cpp cvode_stepper.cpp sundials_handles.cpp simulation.cpp
   bang_bang_torque.cpp gaussian_noise.cpp rig_devices.cpp rig_adapter.cpp PROPERTIES UNITY_GROUP stepping)
 target_include_directories(flexarm_model PUBLIC ${PROJECT_SOURCE_DIR})

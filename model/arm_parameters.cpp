@@ -32,6 +32,7 @@ void ArmParameters::validate() const {
   requireRange("hubInertia", hubInertia, 0.0, 1e3, true, "kg m2");
   requireRange("payloadMass", payloadMass, 0.0, 1e3, true, "kg");
   requireRange("payloadRotaryInertia", payloadRotaryInertia, 0.0, 1e3, true, "kg m2");
+  requireRange("hubRadius", hubRadius, 0.0, 100.0, true, "m");
   if (elementCount < 1 || elementCount > 200) {
     std::ostringstream msg;
     msg << "ArmParameters.elementCount = " << elementCount
@@ -47,8 +48,10 @@ void ArmParameters::validate() const {
 }
 
 double ArmParameters::totalHubAxisInertia() const {
-  return hubInertia + massPerLength() * length * length * length / 3.0 +
-         payloadMass * length * length + payloadRotaryInertia;
+  // Written so that r = 0 gives exactly the seed's I_H + rho A L^3 / 3 + M_p L^2 + J_p.
+  const double tip = tipRadius();
+  return hubInertia + massPerLength() * tip * tip * tip / 3.0 - massPerLength() * hubRadius * hubRadius * hubRadius / 3.0 +
+         payloadMass * tip * tip + payloadRotaryInertia;
 }
 
 const char* toString(DampingModel model) {

@@ -24,6 +24,11 @@ struct ArmParameters {
   double hubInertia = 5.8598e-4;      // kg m^2, I_H
   double payloadMass = 0.0;           // kg, M_p
   double payloadRotaryInertia = 0.0;  // kg m^2 about the tip; the seed ignores it (section 5.2)
+  // Radius r at which the hub clamps the beam root, m: y(x) = (x + r) theta + w(x) (model/root_offset.hpp).
+  // 0, the seed's model, puts the root on the motor axis. The rig-gap study (docs/rig_gap.md) fits
+  // r = 71.5 mm to the rig's 11.72 Hz mode 1, the best of its candidates, but that value misses
+  // mode 3 by +7 % and the 0 g hub angle (30 deg against 38), so it stays off by default.
+  double hubRadius = 0.0;
   // Discretisation: n Hermite-cubic elements, 2n+1 degrees of freedom after the pinned-hub
   // boundary conditions w0 = theta0 = 0.
   int elementCount = 1;
@@ -48,7 +53,9 @@ struct ArmParameters {
   double massPerLength() const { return density * crossSectionArea(); }              // kg/m
   double flexuralRigidity() const { return youngsModulus * secondMomentOfArea(); }   // N m^2
   double elementLength() const { return length / elementCount; }                     // m
-  // Inertia of the undeformed arm about the motor axis: I_H + rho A L^3 / 3 + M_p L^2 + J_p.
+  // Distance of the tip from the motor axis, L + r.
+  double tipRadius() const { return length + hubRadius; }
+  // Inertia of the undeformed arm about the motor axis: I_H + rho A ((L+r)^3 - r^3) / 3 + M_p (L+r)^2 + J_p.
   double totalHubAxisInertia() const;
 };
 

@@ -46,7 +46,7 @@ FlexibleArm::FlexibleArm(const ArmParameters& parameters)
 
 Eigen::VectorXd FlexibleArm::tipSelector() const {
   Eigen::VectorXd c = Eigen::VectorXd::Zero(dofCount());
-  c(kHubAngleDof) = parameters_.length;
+  c(kHubAngleDof) = parameters_.tipRadius();  // y(L) = (L + r) theta + w_n; r = 0 in the seed
   c(deflectionDof(elementCount())) = 1.0;
   return c;
 }
@@ -104,7 +104,7 @@ ArmOutputs FlexibleArm::outputs(const Eigen::Ref<const Eigen::VectorXd>& state, 
 ArmOutputs FlexibleArm::motionOutputs(const Eigen::Ref<const Eigen::VectorXd>& state, double torque) const {
   const int n = dofCount();
   const int wn = deflectionDof(elementCount());
-  const double L = parameters_.length;
+  const double L = parameters_.tipRadius();
   ArmOutputs out;
   out.hubAngle = state(kHubAngleDof);
   out.hubVelocity = state(n + kHubAngleDof);
@@ -138,7 +138,7 @@ double FlexibleArm::deflectionAt(const Eigen::Ref<const Eigen::VectorXd>& state,
 }
 
 double FlexibleArm::displacementAt(const Eigen::Ref<const Eigen::VectorXd>& state, double position) const {
-  return position * state(kHubAngleDof) + deflectionAt(state, position);
+  return (position + parameters_.hubRadius) * state(kHubAngleDof) + deflectionAt(state, position);
 }
 
 namespace {

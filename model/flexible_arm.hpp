@@ -13,7 +13,7 @@ namespace flexarm::model {
 enum class ArmOutput {
   HubAngle,         // theta, rad
   HubVelocity,      // thetaDot, rad/s
-  TipDisplacement,  // y(L) = L theta + w_n, m (seed eq 1)
+  TipDisplacement,  // y(L) = (L + r) theta + w_n, m (seed eq 1; hub radius r = 0 in the seed)
   TipDeflection,    // w_n, m
   TipVelocity,      // L thetaDot + wDot_n, m/s
   TipAcceleration,  // L thetaDDot + wDDot_n, m/s^2: depends directly on the torque

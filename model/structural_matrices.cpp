@@ -1,6 +1,7 @@
 #include "model/structural_matrices.hpp"
 
 #include "model/beam_element.hpp"
+#include "model/root_offset.hpp"
 
 namespace flexarm::model {
 
@@ -47,6 +48,7 @@ StructuralMatrices assembleStructuralMatrices(const ArmParameters& p) {
   m(kHubAngleDof, tn) += p.payloadRotaryInertia;
   m(tn, kHubAngleDof) += p.payloadRotaryInertia;
   m(tn, tn) += p.payloadRotaryInertia;
+  if (p.hubRadius != 0.0) addRootOffset(out, p, p.hubRadius);  // skipped at 0: the seed's matrices, bit for bit
   return out;
 }
 

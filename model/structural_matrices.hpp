@@ -28,6 +28,7 @@ struct StructuralMatrices {
 // from T = 1/2 I_H thetaDot^2 + 1/2 M_p (L thetaDot + wDot_n)^2 + 1/2 J_p (thetaDot + thetaDot_n)^2.
 // Seed eq 7 prints the payload's contribution to the hub-axis inertia as M_p L; the kinetic
 // energy above (and the seed's own m_1 = 420/(rho A l) (l^2 M_p + I_H)) give M_p L^2.
+// A nonzero hubRadius adds the terms of model/root_offset.hpp.
 StructuralMatrices assembleStructuralMatrices(const ArmParameters& parameters);
 
 }  // namespace flexarm::model

@@ -14,7 +14,9 @@ set(model_tests
   gaussian_noise_test
   rig_devices_test
   rig_adapter_test
-  sample_clock_test)
+  sample_clock_test
+  compliant_drive_test
+  root_offset_test)
 foreach(t ${model_tests})
   flexarm_add_test(${t} SOURCES ${t}.cpp LIBS flexarm_model LABELS model)
 endforeach()
