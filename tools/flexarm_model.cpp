@@ -13,6 +13,7 @@
 #include "model/bang_bang_torque.hpp"
 #include "common/error.hpp"
 #include "model/flexible_arm.hpp"
+#include "model/rig_gap_study.hpp"
 #include "model/simulation.hpp"
 
 namespace {
@@ -28,6 +29,8 @@ struct Options {
   SimulationOptions simulation;
   std::string csvPath = "bang_bang_response.csv";
   int modes = 3;
+  bool rigGap = false;
+  bool elementsGiven = false;
 };
 
 const char* kUsage =
@@ -44,6 +47,8 @@ const char* kUsage =
     "  --stop S               stop time (default 3)\n"
     "  --torque R             bang-bang amplitude r in N m (default 0.3)\n"
     "  --csv FILE             response file (default bang_bang_response.csv)\n"
+    "  --rig-gap              print the rig-gap study (issue 14, docs/rig_gap.md) as CSV and exit;\n"
+    "                         32 elements unless --elements is given\n"
     "  --help                 this text\n";
 
 double parseNumber(const char* flag, const char* text) {
@@ -65,11 +70,18 @@ Options parseArguments(int argc, char** argv) {
       std::cout << kUsage;
       std::exit(0);
     }
+    if (flag == "--rig-gap") {
+      o.rigGap = true;
+      continue;
+    }
     if (i + 1 >= argc) throw flexarm::Error(flexarm::ErrorCode::InvalidArgument, flag + ": missing value (see --help)");
     const char* value = argv[++i];
     if (flag == "--payload-mass") o.arm.payloadMass = parseNumber(argv[i - 1], value);
     else if (flag == "--hub-inertia") o.arm.hubInertia = parseNumber(argv[i - 1], value);
-    else if (flag == "--elements") o.arm.elementCount = static_cast<int>(parseNumber(argv[i - 1], value));
+    else if (flag == "--elements") {
+      o.arm.elementCount = static_cast<int>(parseNumber(argv[i - 1], value));
+      o.elementsGiven = true;
+    }
     else if (flag == "--modes") o.modes = static_cast<int>(parseNumber(argv[i - 1], value));
     else if (flag == "--stepper") o.stepper = stepperKindFromString(value);
     else if (flag == "--step") o.simulation.stepSize = parseNumber(argv[i - 1], value);
@@ -139,6 +151,12 @@ void printSummary(const Options& o, const FlexibleArm& arm, const std::vector<Tr
 int main(int argc, char** argv) {
   try {
     const Options o = parseArguments(argc, argv);
+    if (o.rigGap) {
+      RigGapSettings settings;
+      if (o.elementsGiven) settings.arm.elementCount = o.arm.elementCount;
+      writeRigGapTable(std::cout, rigGapStudy(settings));
+      return 0;
+    }
     const FlexibleArm arm(o.arm);
     auto stepper = makeStepper(o.stepper, arm);
     const BangBangTorque torque = o.torque;

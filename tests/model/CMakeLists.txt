@@ -16,7 +16,8 @@ set(model_tests
   rig_adapter_test
   sample_clock_test
   compliant_drive_test
-  root_offset_test)
+  root_offset_test
+  rig_gap_study_test)
 foreach(t ${model_tests})
   flexarm_add_test(${t} SOURCES ${t}.cpp LIBS flexarm_model LABELS model)
 endforeach()
