@@ -73,7 +73,7 @@ std::complex<double> refineEigenvalue(const StructuralMatrices& mk, const Eigen:
   using Matrix = Eigen::MatrixXcd;
   const Matrix M = mk.mass.cast<std::complex<double>>(), C = damping.cast<std::complex<double>>(),
                K = mk.stiffness.cast<std::complex<double>>();
-  Eigen::VectorXcd x = Eigen::VectorXcd::Ones(M.rows());
+  Eigen::VectorXcd x = Eigen::VectorXcd::Constant(M.rows(), 1.0 / static_cast<double>(M.rows()));  // e' x = 1
   for (int iteration = 0; iteration < 50; ++iteration) {
     const Matrix P = lambda * lambda * M + lambda * C + K;
     Eigen::VectorXcd y = P.partialPivLu().solve((2.0 * lambda * M + C) * x);
@@ -97,6 +97,8 @@ void dampedModes(const FlexibleArm& arm, RigGapEvaluation& out) {
   if (oscillatory.size() < 3) throw Error(ErrorCode::SolverFailure, "rig gap: fewer than three oscillatory modes");
   for (int i = 0; i < 3; ++i) {
     const std::complex<double> lambda = refineEigenvalue(arm.structuralMatrices(), arm.dampingMatrix(), oscillatory[i]);
+    if (!(std::abs(lambda - oscillatory[i]) < 1e-2 * std::abs(oscillatory[i])))
+      throw Error(ErrorCode::SolverFailure, "rig gap: inverse iteration left the damped mode it started from");
     out.modesHz[i] = lambda.imag() / kTwoPi;
     if (i == 0) out.mode1DampingRatio = -lambda.real() / std::abs(lambda);
   }

@@ -40,7 +40,8 @@ struct RigGapSettings {
   double rotorInertia = 5.0e-5;          // kg m^2, J_r of the printed-disc rotor: assumed, not in the seed
   double hubAngleTime = 4.0;             // s, where the seed reads its "steady state" (figures 10-11)
   double targetFrequencyHz = kRigModesNoPayloadHz[0];
-  // 32 elements: mode 3 changes by less than 1e-6 relative from 32 to 64 elements.
+  // 32 elements: the fits move by less than 2e-5 from 16 to 64 elements, and mode 1 is within
+  // 2e-7 of the exact continuous arm (tests/model/rig_gap_study_test.cpp).
   static ArmParameters convergedRigArm() {
     ArmParameters arm;
     arm.elementCount = 32;
