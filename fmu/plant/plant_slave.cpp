@@ -15,7 +15,7 @@ constexpr std::uint32_t kPayloadMass = 1, kHubInertia = 2, kPayloadRotaryInertia
                         kThickness = 6, kYoungsModulus = 7, kDensity = 8, kRayleighMass = 9, kRayleighStiffness = 10,
                         kModalDampingRatio = 11, kHubViscousFriction = 12, kHubCoulombFriction = 13,
                         kCoulombVelocityScale = 14, kRelativeTolerance = 15, kAbsoluteTolerance = 16,
-                        kInitialHubAngle = 17;
+                        kInitialHubAngle = 17, kHubRadius = 18;
 constexpr std::uint32_t kTorque = 20;
 constexpr std::uint32_t kHubAngle = 30, kHubVelocity = 31, kTipDisplacement = 32, kTipDeflection = 33,
                         kTipVelocity = 34, kTipAcceleration = 35, kKineticEnergy = 36, kPotentialEnergy = 37;
@@ -24,8 +24,9 @@ constexpr std::uint32_t kTotalHubAxisInertia = 40, kFrequency1 = 41, kFrequency2
 constexpr std::uint32_t kElementCount = 1, kDampingModel = 2, kStepper = 3, kMaxSolverSteps = 4;
 }  // namespace vr
 
-const std::vector<std::string> kMassAndGeometry = {"payloadMass", "hubInertia", "payloadRotaryInertia", "length",
-                                                   "width", "thickness", "youngsModulus", "density", "elementCount"};
+const std::vector<std::string> kMassAndGeometry = {"payloadMass", "hubInertia", "payloadRotaryInertia", "hubRadius",
+                                                   "length", "width", "thickness", "youngsModulus", "density",
+                                                   "elementCount"};
 
 std::vector<std::string> with(std::vector<std::string> names, std::vector<std::string> more) {
   names.insert(names.end(), more.begin(), more.end());
@@ -40,6 +41,9 @@ const VariableTable<V>& plantTable() {
           .describe("Hub inertia I_H about the motor axis (seed 000 eq 7)"),
       variable("payloadRotaryInertia", vr::kPayloadRotaryInertia, &V::payloadRotaryInertia).parameter()
           .unit("kg.m2").range(0, 1e3).describe("Payload rotary inertia J_p about the tip (ignored by the seed)"),
+      variable("hubRadius", vr::kHubRadius, &V::hubRadius).parameter().unit("m", "mm").range(0, 100)
+          .describe("Radius r at which the hub clamps the beam root, y = (x + r) theta + w; 0 = the seed's "
+                    "model; the rig-gap fit to the rig's 11.72 Hz mode 1 is 0.0715 m (docs/rig_gap.md)"),
       variable("length", vr::kLength, &V::length).parameter().unit("m", "mm").range(1e-6, 100)
           .describe("Arm length L"),
       variable("width", vr::kWidth, &V::width).parameter().unit("m", "mm").range(1e-9, 1)
@@ -84,7 +88,8 @@ const VariableTable<V>& plantTable() {
       variable("hubVelocity", vr::kHubVelocity, &V::hubVelocity).output().unit("rad/s", "deg/s")
           .describe("Hub angular velocity"),
       variable("tipDisplacement", vr::kTipDisplacement, &V::tipDisplacement).output().unit("m", "mm")
-          .dependsOn({"initialHubAngle", "length"}).describe("End-point displacement y(L) = L theta + w_n (seed eq 1)"),
+          .dependsOn({"initialHubAngle", "length", "hubRadius"})
+          .describe("End-point displacement y(L) = (L + r) theta + w_n (seed eq 1, r = hubRadius)"),
       variable("tipDeflection", vr::kTipDeflection, &V::tipDeflection).output().unit("m", "mm")
           .describe("End-point elastic deflection w_n"),
       variable("tipVelocity", vr::kTipVelocity, &V::tipVelocity).output().unit("m/s")
@@ -97,9 +102,9 @@ const VariableTable<V>& plantTable() {
       variable("potentialEnergy", vr::kPotentialEnergy, &V::potentialEnergy).output().unit("J")
           .describe("Strain energy 1/2 q' K q"),
       variable("totalHubAxisInertia", vr::kTotalHubAxisInertia, &V::totalHubAxisInertia).calculatedParameter()
-          .unit("kg.m2").dependsOn({"payloadMass", "hubInertia", "payloadRotaryInertia", "length", "width",
-                                    "thickness", "density"})
-          .describe("J = I_H + rho A L^3 / 3 + M_p L^2 + J_p"),
+          .unit("kg.m2").dependsOn({"payloadMass", "hubInertia", "payloadRotaryInertia", "hubRadius", "length",
+                                    "width", "thickness", "density"})
+          .describe("J = I_H + rho A ((L+r)^3 - r^3) / 3 + M_p (L+r)^2 + J_p"),
       variable("flexibleFrequency[1]", vr::kFrequency1, &V::flexibleFrequency1).calculatedParameter().unit("Hz")
           .dependsOn(kMassAndGeometry).describe("First flexible natural frequency (undamped)"),
       variable("flexibleFrequency[2]", vr::kFrequency2, &V::flexibleFrequency2).calculatedParameter().unit("Hz")
@@ -178,6 +183,7 @@ model::ArmParameters PlantSlave::armParameters() const {
   p.hubInertia = vars_.hubInertia;
   p.payloadMass = vars_.payloadMass;
   p.payloadRotaryInertia = vars_.payloadRotaryInertia;
+  p.hubRadius = vars_.hubRadius;
   p.elementCount = vars_.elementCount;
   p.damping = vars_.dampingModel == 2   ? model::DampingModel::Rayleigh
               : vars_.dampingModel == 3 ? model::DampingModel::Modal

@@ -18,6 +18,7 @@ struct PlantVariables {
   double payloadMass = 0.02;
   double hubInertia = 5.8598e-4;
   double payloadRotaryInertia = 0.0;
+  double hubRadius = 0.0;  // off: the seed's root on the motor axis (docs/rig_gap.md)
   double length = 0.9;
   double width = 19.008e-3;
   double thickness = 3.2004e-3;

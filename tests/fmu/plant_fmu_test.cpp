@@ -267,3 +267,33 @@ TEST(PlantFmu, CoulombFrictionWithTheExactStepperIsRefusedAtExitInitializationWi
   raw.setInteger(vr(d, "stepper"), 2);
   EXPECT_EQ(raw.f().exitInitializationMode(raw.c()), fmi2OK);
 }
+
+TEST(PlantFmu, TheHubRadiusOptionThroughTheFmuEqualsTheModelLibrary) {
+  // docs/rig_gap.md: the rig-gap fit r = 0.0715 m; off (0) by default.
+  const importer::FmuPackage package(projectFmu("FlexibleArm"));
+  const auto& d = package.description();
+  auto plant = package.instantiate("plant");
+  plant.setupExperiment(std::nullopt, 0.0, 1.0);
+  plant.enterInitializationMode();
+  EXPECT_EQ(plant.getReal(vr(d, "hubRadius")), 0.0);  // the start value: off
+  plant.setReal(vr(d, "hubRadius"), 0.0715);
+  model::ArmParameters p = fmuDefaults(0.02);
+  p.hubRadius = 0.0715;
+  const model::FlexibleArm arm(p);
+  EXPECT_EQ(plant.getReal(vr(d, "totalHubAxisInertia")), p.totalHubAxisInertia());
+  for (int i = 1; i <= 3; ++i)
+    EXPECT_EQ(plant.getReal(vr(d, "flexibleFrequency[" + std::to_string(i) + "]")), arm.flexibleFrequenciesHz()(i - 1));
+  plant.exitInitializationMode();
+  // A constant 0.3 N m for 0.2 s: the library's exact stepper gives the same tip displacement,
+  // (L + r) theta + w_n, step for step.
+  model::ZohStepper stepper(arm);
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(arm.stateSize());
+  for (int k = 0; k < 200; ++k) {
+    plant.setReal(vr(d, "torque"), 0.3);
+    ASSERT_EQ(plant.doStep(k * kStep, kStep), importer::StepResult::Completed);
+    stepper.advance(x, 0.3, kStep);
+  }
+  const double library = arm.motionOutputs(x, 0.3).tipDisplacement;
+  EXPECT_NEAR(plant.getReal(vr(d, "tipDisplacement")), library, 1e-10 * std::abs(library));
+  plant.terminate();
+}

@@ -7,6 +7,7 @@ model::ArmParameters flexibleArmStartValues() {
   p.payloadMass = 0.02;
   p.hubInertia = 5.8598e-4;
   p.payloadRotaryInertia = 0.0;
+  p.hubRadius = 0.0;
   p.length = 0.9;
   p.width = 19.008e-3;
   p.thickness = 3.2004e-3;
