@@ -15,8 +15,8 @@ enum class ArmOutput {
   HubVelocity,      // thetaDot, rad/s
   TipDisplacement,  // y(L) = (L + r) theta + w_n, m (seed eq 1; hub radius r = 0 in the seed)
   TipDeflection,    // w_n, m
-  TipVelocity,      // L thetaDot + wDot_n, m/s
-  TipAcceleration,  // L thetaDDot + wDDot_n, m/s^2: depends directly on the torque
+  TipVelocity,      // (L + r) thetaDot + wDot_n, m/s
+  TipAcceleration,  // (L + r) thetaDDot + wDDot_n, m/s^2: depends directly on the torque
 };
 
 // True for the outputs that feed through from the torque without integration. The FMU's
@@ -71,7 +71,7 @@ class FlexibleArm {
   ArmOutputs outputs(const Eigen::Ref<const Eigen::VectorXd>& state, double torque) const;
   // The same without the energies (left at 0), which cost O(n^2) here.
   ArmOutputs motionOutputs(const Eigen::Ref<const Eigen::VectorXd>& state, double torque) const;
-  // Elastic deflection w(x) and total displacement y(x) = x theta + w(x) at 0 <= x <= L,
+  // Elastic deflection w(x) and total displacement y(x) = (x + r) theta + w(x) at 0 <= x <= L,
   // through the Hermite shape functions of the element that contains x.
   double deflectionAt(const Eigen::Ref<const Eigen::VectorXd>& state, double position) const;
   double displacementAt(const Eigen::Ref<const Eigen::VectorXd>& state, double position) const;

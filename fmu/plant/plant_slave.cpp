@@ -128,7 +128,7 @@ Damping (none by default) acts on the flexible modes only.</p>
 <p>Each step holds the torque (zero-order hold). <code>stepper = exact</code> advances by the exact discretisation
 <code>x(t+h) = Phi(h) x(t) + Gamma(h) torque</code> (matrix exponential, cached per step size); <code>cvode</code> uses
 SUNDIALS CVODE (BDF, dense, analytic Jacobian) and is needed for Coulomb friction.</p>
-<p>Outputs: <code>tipDisplacement = L theta + w_n</code> (eq 1), <code>tipAcceleration</code> depends directly on
+<p>Outputs: <code>tipDisplacement = (L + r) theta + w_n</code> (eq 1; <code>r = hubRadius</code>, 0 in the seed), <code>tipAcceleration</code> depends directly on
 the torque (declared in ModelStructure; its directional derivative is provided).</p>)";
 
 md::ModelInfo plantInfo(const std::vector<md::VariableDeclaration>& declarations) {
