@@ -12,6 +12,7 @@ add_library(flexarm_report STATIC
   zeros_section.cpp
   bang_bang_section.cpp
   rig_spectra_section.cpp
+  rig_gap_section.cpp
   move_section.cpp
   robustness_section.cpp
   report_command.cpp)

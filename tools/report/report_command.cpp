@@ -127,6 +127,8 @@ int runReportCommand(const std::vector<std::string>& arguments) {
   content.sections.push_back(bangBangSection(context, converged));
   step("rig signals and spectra (figures 13-14)");
   content.sections.push_back(rigSpectraSection(context));
+  step("the gap to the rig");
+  content.sections.push_back(rigGapSection(context));
   step("controller moves");
   content.sections.push_back(controllerSection(context));
   step("robustness maps");

@@ -21,6 +21,8 @@ Section bangBangSection(const ReportContext& context, int convergedElements);
 Section rigSpectraSection(const ReportContext& context);
 // Seed 002 figures 6-12 in spirit: the LQR and computed-torque moves and their figures.
 Section controllerSection(const ReportContext& context);
+// The gap in mode 1 between the converged model and the rig: the candidates fitted.
+Section rigGapSection(const ReportContext& context);
 // The 20 g designs over plant payload and hub inertia.
 Section robustnessSection(const ReportContext& context);
 
