@@ -1,4 +1,5 @@
 # model/: the physics core (Eigen, SUNDIALS CVODE). Knows nothing of FMI.
+add_subdirectory(two_link)  # the arm of seed 002, on top of flexarm_model (built or imported)
 if(FLEXARM_PREBUILT_CORE_DIR)  # linked from an ordinary build (cmake/flexarm_prebuilt_core.cmake)
   flexarm_import_core_library(flexarm_model model LINKS Eigen3::Eigen SUNDIALS::cvode_static)
   return()

@@ -18,3 +18,9 @@ set(model_tests
 foreach(t ${model_tests})
   flexarm_add_test(${t} SOURCES ${t}.cpp LIBS flexarm_model LABELS model)
 endforeach()
+
+# The two-link arm of seed 002 (model/two_link/).
+foreach(t two_link_parameters_test two_link_link_modes_test two_link_static_deflection_test
+    two_link_rigid_dynamics_test two_link_arm_test two_link_formulations_test)
+  flexarm_add_test(${t} SOURCES ${t}.cpp LIBS flexarm_two_link LABELS model)
+endforeach()

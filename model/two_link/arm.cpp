@@ -1,0 +1,231 @@
+#include "model/two_link/arm.hpp"
+
+#include <cmath>
+
+#include "common/error.hpp"
+#include "model/two_link/gauss_legendre.hpp"
+#include "model/two_link/rigid_dynamics.hpp"
+#include "model/two_link/static_deflection.hpp"
+
+namespace flexarm::model::two_link {
+namespace {
+
+constexpr int kQuadraturePoints = 24;
+
+Eigen::Matrix2d rotation(double angle) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  Eigen::Matrix2d r;
+  r << c, -s, s, c;
+  return r;
+}
+
+// S = dR/dangle R^T: a quarter turn counter-clockwise.
+Eigen::Vector2d quarterTurn(const Eigen::Vector2d& v) { return {-v(1), v(0)}; }
+
+}  // namespace
+
+TwoLinkArm::TwoLinkArm(const TwoLinkParameters& parameters) : parameters_(parameters) {
+  parameters_.validate();
+  const int n = parameters_.modeCount;
+  const auto& p = parameters_;
+  modes1_ = computeLinkModes(p.link1, p.link1TipMass(), n, p.shearCorrection);  // seed eq 42
+  modes2_ = computeLinkModes(p.link2, p.link2TipMass(), n, p.shearCorrection);
+  auto particles = [&](const LinkParameters& link, const LinkModes& modes, double tipMass) {
+    std::vector<Particle> out;
+    const QuadratureRule rule = gaussLegendre(kQuadraturePoints, 0.0, link.length);
+    for (std::size_t k = 0; k < rule.nodes.size(); ++k)
+      out.push_back({rule.nodes[k], rule.weights[k] * link.massPerLength(), modes.shape(rule.nodes[k])});
+    if (tipMass > 0.0) out.push_back({link.length, tipMass, modes.shape(link.length)});
+    return out;
+  };
+  // In the coupled formulation link 2 is a distributed body, not a tip mass: link 1 carries only
+  // actuator 2 as a lumped mass. The tip-mass modes remain a good basis (De Luca & Siciliano 1991).
+  link1Particles_ = particles(p.link1, modes1_, p.actuatorMass);
+  link2Particles_ = particles(p.link2, modes2_, p.payloadMass);
+  tipShape1_ = modes1_.shape(p.link1.length);
+  tipSlope1_ = modes1_.slope(p.link1.length);
+  tipShape2_ = modes2_.shape(p.link2.length);
+  tipSlope2_ = modes2_.slope(p.link2.length);
+}
+
+CoupledTerms TwoLinkArm::coupledTerms(const Eigen::Ref<const Eigen::VectorXd>& q,
+                                      const Eigen::Ref<const Eigen::VectorXd>& qDot) const {
+  const Eigen::Index n = modeCount(), size = coordinateCount();
+  if (q.size() != size || qDot.size() != size)
+    throw Error(ErrorCode::InvalidArgument, "TwoLinkArm::coupledTerms: coordinates have the wrong size");
+  const double g = parameters_.gravity;
+  const auto d1 = q.segment(2, n), d2 = q.segment(2 + n, n);
+  const auto d1Dot = qDot.segment(2, n), d2Dot = qDot.segment(2 + n, n);
+  const double w1 = qDot(0);
+  const Eigen::Matrix2d r1 = rotation(q(0));
+  const double alpha = q(0) + tipSlope1_.dot(d1) + q(1);  // seed section 3.2.2
+  const double alphaDot = w1 + tipSlope1_.dot(d1Dot) + qDot(1);
+  const Eigen::Matrix2d r2 = rotation(alpha);
+
+  CoupledTerms t;
+  t.mass = Eigen::MatrixXd::Zero(size, size);
+  t.velocity = Eigen::VectorXd::Zero(size);
+  t.gravity = Eigen::VectorXd::Zero(size);
+  Eigen::MatrixXd jacobian(2, size);
+  // Lagrange's equations of a set of particles: M = sum m J^T J, h = sum m J^T (dJ/dt qDot),
+  // g = sum m g dy/dq, with p(q) linear in the deflections (no foreshortening).
+  auto addParticle = [&](double m, const Eigen::Vector2d& position, const Eigen::Vector2d& velocityProduct) {
+    t.mass.noalias() += m * jacobian.transpose() * jacobian;
+    t.velocity.noalias() += m * jacobian.transpose() * velocityProduct;
+    t.gravity.noalias() += m * g * jacobian.row(1).transpose();
+    t.gravityEnergy += m * g * position(1);
+  };
+  for (const Particle& particle : link1Particles_) {
+    const Eigen::Vector2d r(particle.x, particle.phi.dot(d1)), rDot(0.0, particle.phi.dot(d1Dot));
+    jacobian.setZero();
+    jacobian.col(0) = r1 * quarterTurn(r);
+    jacobian.block(0, 2, 2, n) = r1.col(1) * particle.phi.transpose();
+    addParticle(particle.mass, r1 * r, r1 * (-w1 * w1 * r + 2.0 * w1 * quarterTurn(rDot)));
+  }
+  const Eigen::Vector2d re(parameters_.link1.length, tipShape1_.dot(d1)), reDot(0.0, tipShape1_.dot(d1Dot));
+  const Eigen::Vector2d elbow = r1 * re;
+  const Eigen::Vector2d elbowVelocityProduct = r1 * (-w1 * w1 * re + 2.0 * w1 * quarterTurn(reDot));
+  for (const Particle& particle : link2Particles_) {
+    const Eigen::Vector2d s(particle.x, particle.phi.dot(d2)), sDot(0.0, particle.phi.dot(d2Dot));
+    const Eigen::Vector2d turned = r2 * quarterTurn(s);
+    jacobian.setZero();
+    jacobian.col(0) = r1 * quarterTurn(re) + turned;
+    jacobian.col(1) = turned;
+    jacobian.block(0, 2, 2, n) = r1.col(1) * tipShape1_.transpose() + turned * tipSlope1_.transpose();
+    jacobian.block(0, 2 + n, 2, n) = r2.col(1) * particle.phi.transpose();
+    addParticle(particle.mass, elbow + r2 * s,
+                elbowVelocityProduct + r2 * (-alphaDot * alphaDot * s + 2.0 * alphaDot * quarterTurn(sDot)));
+  }
+  // Bodies that only turn: J a a^T with a the gradient of their angle (linear in q: no h term).
+  Eigen::VectorXd angle = Eigen::VectorXd::Zero(size);
+  angle(0) = 1.0;
+  t.mass += parameters_.hub1Inertia * angle * angle.transpose();
+  angle.segment(2, n) = tipSlope1_;
+  t.mass += parameters_.actuatorInertia * angle * angle.transpose();
+  angle(1) = 1.0;
+  t.mass += parameters_.hub2Inertia * angle * angle.transpose();
+  angle.segment(2 + n, n) = tipSlope2_;
+  t.mass += parameters_.payloadInertia * angle * angle.transpose();
+  return t;
+}
+
+Eigen::VectorXd TwoLinkArm::elasticForce(const Eigen::Ref<const Eigen::VectorXd>& q,
+                                         const Eigen::Ref<const Eigen::VectorXd>& qDot) const {
+  const Eigen::Index n = modeCount();
+  Eigen::VectorXd f = Eigen::VectorXd::Zero(coordinateCount());
+  // Seed eq 39 times m_ij: m q'' + c_j q' + k q.
+  f.segment(2, n) = modes1_.modalStiffness.cwiseProduct(q.segment(2, n)) +
+                    parameters_.link1.dampingCoefficient * qDot.segment(2, n);
+  f.segment(2 + n, n) = modes2_.modalStiffness.cwiseProduct(q.segment(2 + n, n)) +
+                        parameters_.link2.dampingCoefficient * qDot.segment(2 + n, n);
+  return f;
+}
+
+void TwoLinkArm::coupledDerivative(const Eigen::Ref<const Eigen::VectorXd>& state, const Eigen::Vector2d& torque,
+                                   Eigen::Ref<Eigen::VectorXd> stateDot) const {
+  const Eigen::Index size = coordinateCount();
+  const auto q = state.head(size), qDot = state.tail(size);
+  const CoupledTerms t = coupledTerms(q, qDot);
+  Eigen::VectorXd force = -t.velocity - t.gravity - elasticForce(q, qDot);
+  force.head<2>() += torque;
+  stateDot.head(size) = qDot;
+  stateDot.tail(size) = t.mass.llt().solve(force);
+}
+
+void TwoLinkArm::decoupledDerivative(const Eigen::Ref<const Eigen::VectorXd>& state, const Eigen::Vector2d& torque,
+                                     Eigen::Ref<Eigen::VectorXd> stateDot) const {
+  const Eigen::Index n = modeCount(), size = coordinateCount();
+  const auto q = state.head(size), qDot = state.tail(size);
+  // Rigid motion by seed eq 33, unaffected by the elastic motion (seed section 3).
+  const Eigen::Vector2d thetaDDot = rigidAcceleration(parameters_, q.head<2>(), qDot.head<2>(), torque);
+  // Each link's modes, seed eq 52: q'' + (c_j/m_ij) q' + omega_ij^2 q = b_ij tau_j, with the torque
+  // taken as the one that turns the link's base, b_ij tau_j = -(sigma_ij / m_ij) alpha_j'' (the
+  // seed's b = -phi(l)/k of eq 44 is not dimensionally a gain on a torque). Link 2's base turns with
+  // theta1'' + theta2'' (seed eq 50 drives it by tau1 + tau2).
+  const Eigen::Vector2d baseAcceleration(thetaDDot(0), thetaDDot(0) + thetaDDot(1));
+  const Eigen::VectorXd elastic = elasticForce(q, qDot);
+  stateDot.head(size) = qDot;
+  stateDot.segment(size, 2) = thetaDDot;
+  stateDot.segment(size + 2, n) =
+      (-modes1_.rotationCoupling * baseAcceleration(0) - elastic.segment(2, n)).cwiseQuotient(modes1_.modalMass);
+  stateDot.segment(size + 2 + n, n) = (-modes2_.rotationCoupling * baseAcceleration(1) - elastic.segment(2 + n, n))
+                                          .cwiseQuotient(modes2_.modalMass);
+}
+
+void TwoLinkArm::derivative(const Eigen::Ref<const Eigen::VectorXd>& state, const Eigen::Vector2d& torque,
+                            Eigen::Ref<Eigen::VectorXd> stateDot) const {
+  if (state.size() != stateSize() || stateDot.size() != stateSize())
+    throw Error(ErrorCode::InvalidArgument, "TwoLinkArm::derivative: state has the wrong size");
+  if (parameters_.formulation == Formulation::Coupled) coupledDerivative(state, torque, stateDot);
+  else decoupledDerivative(state, torque, stateDot);
+}
+
+Observation TwoLinkArm::observe(const Eigen::Ref<const Eigen::VectorXd>& state) const {
+  if (state.size() != stateSize()) throw Error(ErrorCode::InvalidArgument, "TwoLinkArm::observe: wrong state size");
+  const Eigen::Index n = modeCount(), size = coordinateCount();
+  const auto q = state.head(size), qDot = state.tail(size);
+  const auto d1 = q.segment(2, n), d2 = q.segment(2 + n, n);
+  Observation o;
+  o.tipDeflection << tipShape1_.dot(d1), tipShape2_.dot(d2);
+  o.tipSlope << tipSlope1_.dot(d1), tipSlope2_.dot(d2);
+  const double e1 = 0.5 * (modes1_.modalStiffness.cwiseProduct(d1).dot(d1));
+  const double e2 = 0.5 * (modes2_.modalStiffness.cwiseProduct(d2).dot(d2));
+  o.elasticEnergy = e1 + e2;
+  if (parameters_.formulation == Formulation::Coupled) {
+    const CoupledTerms t = coupledTerms(q, qDot);
+    o.kineticEnergy = 0.5 * qDot.dot(t.mass * qDot);
+    o.gravityEnergy = t.gravityEnergy;
+  } else {
+    // Seed eqs 45 and 48: the static deflection added to the dynamic one, for the gravity normal
+    // to each link at its present angle.
+    const CantileverLoad one = link1Load(parameters_), two = link2Load(parameters_);
+    const double c1 = std::cos(q(0)), c2 = std::cos(q(0) + q(1));
+    o.tipDeflection += Eigen::Vector2d(c1 * staticDeflection(one, one.length), c2 * staticDeflection(two, two.length));
+    o.tipSlope += Eigen::Vector2d(c1 * staticSlope(one, one.length), c2 * staticSlope(two, two.length));
+    const RigidTerms rigid = rigidTerms(parameters_, q.head<2>(), qDot.head<2>());
+    const Eigen::Vector2d w = qDot.head<2>();
+    o.kineticEnergy = 0.5 * w.dot(rigid.inertia * w) +
+                      0.5 * modes1_.modalMass.cwiseProduct(qDot.segment(2, n)).dot(qDot.segment(2, n)) +
+                      0.5 * modes2_.modalMass.cwiseProduct(qDot.segment(2 + n, n)).dot(qDot.segment(2 + n, n));
+    const RigidInertia r = rigidInertia(parameters_);
+    o.gravityEnergy = parameters_.gravity * (r.gravity1 * std::sin(q(0)) + r.gravity2 * std::sin(q(0) + q(1)));
+  }
+  o.elbow = rotation(q(0)) * Eigen::Vector2d(parameters_.link1.length, o.tipDeflection(0));
+  o.link2AbsoluteAngle = q(0) + o.tipSlope(0) + q(1);  // seed section 3.2.2
+  o.endEffector = o.elbow + rotation(o.link2AbsoluteAngle) * Eigen::Vector2d(parameters_.link2.length, o.tipDeflection(1));
+  return o;
+}
+
+double TwoLinkArm::totalEnergy(const Eigen::Ref<const Eigen::VectorXd>& state) const {
+  const Observation o = observe(state);
+  return o.kineticEnergy + o.gravityEnergy + o.elasticEnergy;
+}
+
+Eigen::VectorXd TwoLinkArm::equilibriumState(const Eigen::Vector2d& theta) const {
+  Eigen::VectorXd state = Eigen::VectorXd::Zero(stateSize());
+  state.head<2>() = theta;
+  if (parameters_.formulation == Formulation::Decoupled) return state;
+  const Eigen::Index n = modeCount(), size = coordinateCount();
+  Eigen::VectorXd stiffness(2 * n);
+  stiffness << modes1_.modalStiffness, modes2_.modalStiffness;
+  const Eigen::VectorXd rest = Eigen::VectorXd::Zero(size);
+  // K q = -g_q(q): a contraction, gravity's dependence on q being weak beside K.
+  for (int iteration = 0; iteration < 200; ++iteration) {
+    const CoupledTerms t = coupledTerms(state.head(size), rest);
+    const Eigen::VectorXd next = -t.gravity.tail(2 * n).cwiseQuotient(stiffness);
+    const double change = (next - state.segment(2, 2 * n)).cwiseAbs().maxCoeff();
+    state.segment(2, 2 * n) = next;
+    if (change <= 1e-15 * (1.0 + next.cwiseAbs().maxCoeff())) return state;
+  }
+  throw Error(ErrorCode::NotConverged, "TwoLinkArm::equilibriumState: static deflection did not converge");
+}
+
+Eigen::Vector2d TwoLinkArm::holdingTorque(const Eigen::Vector2d& theta) const {
+  if (parameters_.formulation == Formulation::Decoupled)
+    return rigidTerms(parameters_, theta, Eigen::Vector2d::Zero()).gravity;
+  const Eigen::VectorXd state = equilibriumState(theta);
+  const Eigen::Index size = coordinateCount();
+  return coupledTerms(state.head(size), Eigen::VectorXd::Zero(size)).gravity.head<2>();
+}
+
+}  // namespace flexarm::model::two_link

@@ -1,0 +1,60 @@
+#pragma once
+// Parameters of the two-flexible-link arm of seed 002 (Morris & Madani 1995), moving in the
+// vertical plane under gravity. The seed gives no table of values: the defaults are a plausible
+// aluminium arm, chosen and justified in docs/two_link.md.
+#include <string>
+
+namespace flexarm::model::two_link {
+
+// Which equations of motion the arm integrates.
+enum class Formulation {
+  Decoupled,  // seed 002 eqs 33 and 52-59: rigid Lagrange-Euler motion, each link's modes driven by it
+  Coupled,    // one Lagrangian over joint angles and modal coordinates (De Luca & Siciliano 1991)
+};
+
+// One uniform aluminium strip that bends in the vertical plane across its thickness.
+struct LinkParameters {
+  double length = 0.5;          // m, l
+  double width = 40e-3;         // m, horizontal extent (stiff direction)
+  double thickness = 4e-3;      // m, vertical extent (bending plane)
+  double youngsModulus = 70e9;  // N/m^2, E
+  double density = 2700.0;      // kg/m^3
+  double shearModulus = 26e9;   // N/m^2, G (seed eq 25), used by the shear correction only
+  double dampingCoefficient = 0.5;  // kg/s, c_j of seed eq 39, the same on every mode of the link
+
+  double area() const { return width * thickness; }                                     // m^2, A
+  double secondMomentOfArea() const { return width * thickness * thickness * thickness / 12.0; }  // m^4
+  double massPerLength() const { return density * area(); }                              // kg/m, rho A
+  double mass() const { return massPerLength() * length; }                               // kg
+  double flexuralRigidity() const { return youngsModulus * secondMomentOfArea(); }       // N m^2, EI
+  bool operator==(const LinkParameters&) const = default;
+};
+
+struct TwoLinkParameters {
+  LinkParameters link1;
+  LinkParameters link2;
+  double hub1Inertia = 0.02;       // kg m^2, motor 1 rotor and gearbox seen at joint 1
+  double actuatorMass = 0.4;       // kg, m_m: motor 2 housing at the tip of link 1 (seed eq 35)
+  double actuatorInertia = 2.5e-4; // kg m^2, motor 2 housing about its axis (turns with link 1's tip)
+  double hub2Inertia = 5e-3;       // kg m^2, motor 2 rotor and gearbox seen at joint 2 (turns with link 2)
+  double payloadMass = 0.1;        // kg, m_t at the tip of link 2
+  double payloadInertia = 0.0;     // kg m^2 about the tip; the seed ignores it
+  double gravity = 9.81;           // m/s^2, along -y
+  int modeCount = 3;               // assumed modes per link, 1..4 (seed section 3: three)
+  Formulation formulation = Formulation::Coupled;
+  bool shearCorrection = false;    // seed eqs 23-30 on the modal frequencies
+
+  // Throws flexarm::Error(InvalidArgument) naming the first offending field and its allowed range.
+  void validate() const;
+  bool operator==(const TwoLinkParameters&) const = default;
+
+  // What link 1 carries at its tip (seed eq 42: m_a + rho l + m_t).
+  double link1TipMass() const { return actuatorMass + link2.mass() + payloadMass; }
+  double link2TipMass() const { return payloadMass; }
+};
+
+const char* toString(Formulation formulation);
+// Parses "decoupled" or "coupled"; throws naming the allowed values otherwise.
+Formulation formulationFromString(const std::string& name);
+
+}  // namespace flexarm::model::two_link
