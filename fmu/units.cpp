@@ -24,6 +24,7 @@ md::Unit unitDefinition(const std::string& name) {
   if (name == "m/s2") return make(name, {.m = 1, .s = -2});
   if (name == "kg") return make(name, {.kg = 1}, {{"g", 1000.0, 0.0}});
   if (name == "kg.m2") return make(name, {.kg = 1, .m = 2});
+  if (name == "kg/s") return make(name, {.kg = 1, .s = -1});  // modal damping c_j (seed 002 eq 39)
   if (name == "kg/m3") return make(name, {.kg = 1, .m = -3});
   if (name == "N.m") return make(name, {.kg = 1, .m = 2, .s = -2});
   if (name == "N.m.s/rad") return make(name, {.kg = 1, .m = 2, .s = -1, .rad = -1});

@@ -18,7 +18,7 @@ namespace {
 using namespace testing;
 using Rules = std::vector<std::string>;
 
-const std::vector<std::string> kProjectFmus = {"FlexibleArm", "BangBangTorque", "RigAdapter", "LqrController",
+const std::vector<std::string> kProjectFmus = {"FlexibleArm", "TwoLinkArm", "BangBangTorque", "RigAdapter", "LqrController",
                                                "ComputedTorqueController"};
 
 bool hasStage(const CheckReport& report, const std::string& text) {

@@ -17,7 +17,7 @@ namespace {
 
 using namespace check::testing;
 
-const std::vector<std::string> kModels = {"FlexibleArm", "BangBangTorque", "RigAdapter", "LqrController",
+const std::vector<std::string> kModels = {"FlexibleArm", "TwoLinkArm", "BangBangTorque", "RigAdapter", "LqrController",
                                           "ComputedTorqueController"};
 
 // The value of column `name` of a series at its first row with time >= t.

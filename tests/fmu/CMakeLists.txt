@@ -5,7 +5,8 @@ flexarm_add_test(state_archive_test SOURCES state_archive_test.cpp LIBS flexarm_
 get_property(fmu_ids GLOBAL PROPERTY FLEXARM_FMUS)
 # forged_fmu_state_test frames its forged states with the FMU layer's own archive code.
 set(libs_forged_fmu_state_test flexarm_fmu_core)
-foreach(t plant_fmu_test fmi2_calling_sequence_test controller_fmus_test forged_fmu_state_test)
+set(libs_two_link_plant_fmu_test flexarm_two_link)
+foreach(t plant_fmu_test two_link_plant_fmu_test fmi2_calling_sequence_test controller_fmus_test forged_fmu_state_test)
   flexarm_add_test(${t} SOURCES ${t}.cpp LIBS flexarm_importer flexarm_model ${libs_${t}} Threads::Threads LABELS fmu)
   foreach(id ${fmu_ids})
     add_dependencies(${t} ${id}_fmu)

@@ -11,7 +11,7 @@ using flexarm::test::projectFmu;
 using flexarm::test::vr;
 
 TEST(ControllerFmus, EveryProjectFmuRunsTheStandardSequenceOverItsDefaultExperiment) {
-  for (const char* id : {"FlexibleArm", "BangBangTorque", "RigAdapter", "LqrController", "ComputedTorqueController"}) {
+  for (const char* id : {"FlexibleArm", "TwoLinkArm", "BangBangTorque", "RigAdapter", "LqrController", "ComputedTorqueController"}) {
     const importer::FmuPackage package(projectFmu(id));
     const auto& experiment = package.description().defaultExperiment;
     ASSERT_TRUE(experiment.stopTime && experiment.stepSize) << id;

@@ -38,9 +38,10 @@ void appendRow(check::TimeSeries& series, double time, const std::vector<double>
 // than 10 reference variables or an input file over 1 MB.
 void writeCrossCheckSet(const CrossCheckSet& set, const std::filesystem::path& folder);
 
-// The five sets, one per project FMU (see their .cpp files).
+// The sets, one per project FMU (see their .cpp files).
 CrossCheckSet bangBangTorqueCrossCheck();
 CrossCheckSet flexibleArmCrossCheck();
+CrossCheckSet twoLinkArmCrossCheck();
 CrossCheckSet rigAdapterCrossCheck();
 CrossCheckSet lqrControllerCrossCheck();
 CrossCheckSet computedTorqueControllerCrossCheck();

@@ -16,7 +16,7 @@ int main(int argc, char** argv) {
   }
   try {
     const std::filesystem::path folder(argv[1]);
-    const std::vector<std::function<CrossCheckSet()>> sets = {bangBangTorqueCrossCheck, flexibleArmCrossCheck,
+    const std::vector<std::function<CrossCheckSet()>> sets = {bangBangTorqueCrossCheck, flexibleArmCrossCheck, twoLinkArmCrossCheck,
                                                               rigAdapterCrossCheck, lqrControllerCrossCheck,
                                                               computedTorqueControllerCrossCheck};
     for (const auto& make : sets) {

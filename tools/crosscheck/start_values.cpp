@@ -20,4 +20,21 @@ model::ArmParameters flexibleArmStartValues() {
   return p;
 }
 
+model::two_link::TwoLinkParameters twoLinkArmStartValues() {
+  model::two_link::TwoLinkParameters p;
+  p.link1 = {0.5, 40e-3, 4e-3, 70e9, 2700.0, 26e9, 0.5};
+  p.link2 = {0.5, 40e-3, 4e-3, 70e9, 2700.0, 26e9, 0.5};
+  p.hub1Inertia = 0.02;
+  p.actuatorMass = 0.4;
+  p.actuatorInertia = 2.5e-4;
+  p.hub2Inertia = 5e-3;
+  p.payloadMass = 0.1;
+  p.payloadInertia = 0.0;
+  p.gravity = 9.81;
+  p.modeCount = 3;
+  p.formulation = model::two_link::Formulation::Coupled;
+  p.shearCorrection = false;
+  return p;
+}
+
 }  // namespace flexarm::crosscheck

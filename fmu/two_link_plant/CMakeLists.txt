@@ -1,0 +1,3 @@
+add_library(flexarm_two_link_plant_slave STATIC two_link_plant_slave.cpp)
+target_link_libraries(flexarm_two_link_plant_slave PUBLIC flexarm_fmu_core flexarm_two_link PRIVATE flexarm_warnings)
+flexarm_add_fmu(TwoLinkArm DEFINITION twoLinkArmFmu LIBS flexarm_two_link_plant_slave)
