@@ -9,6 +9,7 @@ add_library(flexarm_check STATIC
   result_comparison.cpp
   experiment.cpp
   archive_rules.cpp
+  platform_binaries.cpp
   description_checks.cpp
   isolation.cpp
   fmi2_callbacks.cpp

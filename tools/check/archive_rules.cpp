@@ -49,7 +49,7 @@ bool hasFileEntry(const std::vector<importer::ArchiveEntry>& entries, const std:
 }
 
 std::string binaryEntryName(const std::string& modelIdentifier) {
-  return std::string(importer::kPlatformFolder) + "/" + modelIdentifier + ".so";
+  return importer::hostBinaryEntryName(modelIdentifier);
 }
 
 std::vector<Finding> checkBinariesPresent(const md::ModelDescription& d,
@@ -71,7 +71,8 @@ std::vector<Finding> checkBinariesPresent(const md::ModelDescription& d,
       findings.push_back(warningFinding(
           "binary-present", "2.3", entryLocation(name),
           missing + " (a warning: the archive holds sources or binaries of another platform, which the standard "
-                    "allows, but flexarm runs linux64 binaries only and cannot run or check this FMU's runtime)"));
+                    "allows, but this flexarm runs " + std::string(importer::kHostPlatform) +
+                    " binaries only and cannot run or check this FMU's runtime)"));
     else
       findings.push_back(errorFinding("binary-present", "2.3", entryLocation(name),
                                       missing + ", and the archive holds no other implementation (no sources, no "

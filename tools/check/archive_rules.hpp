@@ -9,7 +9,8 @@
 //                       FMU's pre-defined structure, and a safe importer refuses links
 //   archive-encryption  no encrypted entries: no importer could read them
 //   model-description-present  modelDescription.xml at the top level ("required file")
-//   binary-present      binaries/linux64/<modelIdentifier>.so for every declared interface; an
+//   binary-present      the binary of this program's platform (binaries/linux64/<modelIdentifier>.so
+//                       on x86-64 Linux, tools/importer/platform.hpp) for every declared interface; an
 //                       error when the archive holds no other implementation (no sources, no
 //                       binaries of another platform), else a warning ("An FMU implementation may
 //                       be distributed in source code and/or in binary format")
@@ -30,7 +31,7 @@ std::vector<Finding> checkArchiveEntries(const std::vector<importer::ArchiveEntr
 
 bool hasFileEntry(const std::vector<importer::ArchiveEntry>& entries, const std::string& name);
 
-// "binaries/linux64/<id>.so".
+// "binaries/linux64/<id>.so" (this program's platform folder).
 std::string binaryEntryName(const std::string& modelIdentifier);
 
 std::vector<Finding> checkBinariesPresent(const md::ModelDescription& description,

@@ -6,6 +6,7 @@
 #include "common/error.hpp"
 #include "modelDescription/parser.hpp"
 #include "tools/check/archive_rules.hpp"
+#include "tools/check/platform_binaries.hpp"
 #include "tools/check/binary_checks.hpp"
 #include "tools/check/call_sequence_probes.hpp"
 #include "tools/check/cross_check_files.hpp"
@@ -31,6 +32,7 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr std::uint64_t kMaxDescriptionBytes = 64U << 20;  // the parser's own limit
+constexpr std::uint64_t kMaxForeignBinaryBytes = 512U << 20;  // read for its header only
 
 std::string percent(double fraction) {
   char buffer[32];
@@ -307,6 +309,10 @@ CheckReport checkFmu(const fs::path& fmu, const CheckOptions& options) {
                           std::to_string(description.modelVariables.size()) + " variables, " +
                           std::to_string(countFindings(semantic, Severity::Error)) + " semantic errors (section 2.2)");
   appendUnique(findings, checkBinariesPresent(description, entries));
+  const PlatformSummary platforms = checkPlatformBinaries(
+      description, entries, [&](const std::string& name) { return readArchiveEntry(fmu, name, kMaxForeignBinaryBytes); });
+  appendUnique(findings, platforms.findings);
+  report.stages.push_back(platforms.stage);
   if (!description.coSimulation) {
     report.stages.push_back("binary and runtime: skipped: the FMU does not implement co-simulation");
     return report;

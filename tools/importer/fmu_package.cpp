@@ -65,8 +65,7 @@ md::ModelDescription readDescription(const std::filesystem::path& fmu,
 std::filesystem::path locateBinary(const std::filesystem::path& fmu,
                                    const std::filesystem::path& folder,
                                    const md::ModelDescription& description) {
-  const std::filesystem::path relative = std::filesystem::path(kPlatformFolder) /
-                                         (description.coSimulation->modelIdentifier + ".so");
+  const std::filesystem::path relative = hostBinaryEntryName(description.coSimulation->modelIdentifier);
   const std::filesystem::path binary = folder / relative;
   std::error_code ignored;
   if (!std::filesystem::is_regular_file(binary, ignored)) {

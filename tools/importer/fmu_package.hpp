@@ -1,7 +1,8 @@
 #pragma once
 // An FMU opened end to end, knowing it only through the packaged file (FMI 2.0 section 2.4) and
 // the C ABI: unzipped into a private temporary folder, modelDescription.xml parsed into the
-// project's description data model, binaries/linux64/<modelIdentifier>.so loaded and checked.
+// project's description data model, the binary of this platform (binaries/linux64/<id>.so,
+// platform.hpp) loaded and checked.
 // The folder and the library stay alive while the package or any of its instances lives (an FMU
 // may read its resources at any time), and are removed when the last one goes.
 #include <filesystem>
@@ -12,10 +13,12 @@
 #include "tools/importer/archive.hpp"
 #include "tools/importer/fmi2_binary.hpp"
 #include "tools/importer/fmi2_instance.hpp"
+#include "tools/importer/platform.hpp"
 
 namespace flexarm::importer {
 
-inline constexpr const char* kPlatformFolder = "binaries/linux64";
+// The folder this program loads binaries from, "binaries/linux64" on x86-64 Linux.
+inline const std::string kPlatformFolder = "binaries/" + std::string(kHostPlatform);
 
 struct PackageOptions {
   ExtractionLimits limits;
