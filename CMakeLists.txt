@@ -23,19 +23,36 @@ option(FLEXARM_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; tool
 option(FLEXARM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(FLEXARM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(FLEXARM_WITH_MPI "flexarm sweep spreads a study over MPI ranks under mpirun (Open MPI)" OFF)
+option(FLEXARM_CROSS "Also build every FMU for win64 and aarch64-linux and the master for aarch64-linux, and test them under Wine and qemu-user (docs/platforms.md)" OFF)
+# Set by cmake/flexarm_cross.cmake in its sub-builds (with a cross toolchain file): only the FMU
+# binaries and, with FLEXARM_BUILD_MASTER, the master; nothing that must run at build time.
+option(FLEXARM_BINARIES_ONLY "Build only the FMU binaries (and the master) for the toolchain's target" OFF)
+option(FLEXARM_BUILD_MASTER "With FLEXARM_BINARIES_ONLY: build the master as well" ON)
 set(FLEXARM_PREBUILT_CORE_DIR "" CACHE PATH
     "An ordinary build folder whose flexarm_model and flexarm_control this build links instead of compiling them (cmake/flexarm_prebuilt_core.cmake)")
 set(FLEXARM_FMI2_SCHEMA_DIR "${CMAKE_SOURCE_DIR}/../shared/fmi2-schema" CACHE PATH
     "Folder with the official FMI 2.0 XSD files (used by the schema checks when it exists)")
 
+if(FLEXARM_BINARIES_ONLY)
+  set(FLEXARM_BUILD_TESTS OFF)
+  set(FLEXARM_BUILD_BENCHMARKS OFF)
+  set(flexarm_with_tools ${FLEXARM_BUILD_MASTER})
+else()
+  set(flexarm_with_tools ON)
+endif()
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(SUNDIALS 6 REQUIRED CONFIG)
-find_package(LibXml2 REQUIRED)
-# Debian's libzip CMake package insists on the zipcmp/zipmerge/ziptool programs being installed;
-# pkg-config finds the library without them.
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
 find_package(Threads REQUIRED)
+# libxml2 and libzip are for the description writer, the master and the checker: never inside an
+# FMU binary (modelDescription/CMakeLists.txt), so a cross build of the FMUs alone needs neither.
+if(flexarm_with_tools)
+  find_package(LibXml2 REQUIRED)
+  # Debian's libzip CMake package insists on the zipcmp/zipmerge/ziptool programs being installed;
+  # pkg-config finds the library without them.
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
+endif()
 
 # Every function and datum in a section of its own, so that an FMU links only what it calls
 # (--gc-sections in cmake/flexarm_fmu.cmake): the FMUs share the model and controller libraries
@@ -63,12 +80,25 @@ endif()
 
 include(cmake/flexarm_fmu.cmake)
 include(cmake/flexarm_prebuilt_core.cmake)
+if(FLEXARM_CROSS AND NOT FLEXARM_BINARIES_ONLY)
+  include(cmake/flexarm_cross.cmake)
+endif()
 
 add_subdirectory(fmi2)
 add_subdirectory(model)
 add_subdirectory(controllers)
 add_subdirectory(modelDescription)
 add_subdirectory(fmu)
+if(FLEXARM_BINARIES_ONLY)
+  get_property(flexarm_fmu_ids GLOBAL PROPERTY FLEXARM_FMUS)
+  # fmu_drive runs one binary on its platform without the master (tests/cross/fmu_binaries_test).
+  add_subdirectory(tests/cross/drive)
+  add_custom_target(flexarm_fmu_binaries DEPENDS ${flexarm_fmu_ids} flexarm_fmu_drive)
+  if(FLEXARM_BUILD_MASTER)
+    add_subdirectory(tools)
+  endif()
+  return()
+endif()
 add_subdirectory(tools)
 
 # What a user runs: every packaged FMU, the programs, the cross-check sets and the scenarios as

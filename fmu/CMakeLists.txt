@@ -11,9 +11,11 @@ add_library(flexarm_fmu_core STATIC
 target_include_directories(flexarm_fmu_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(flexarm_fmu_core PUBLIC flexarm_md_core flexarm_fmi2_headers PRIVATE flexarm_warnings)
 
-# Only md_gen writes the documentation page.
-add_library(flexarm_fmu_documentation STATIC documentation.cpp)
-target_link_libraries(flexarm_fmu_documentation PUBLIC flexarm_fmu_core PRIVATE flexarm_warnings)
+# Only md_gen writes the documentation page (not in a cross build, which makes no md_gen).
+if(NOT FLEXARM_BINARIES_ONLY)
+  add_library(flexarm_fmu_documentation STATIC documentation.cpp)
+  target_link_libraries(flexarm_fmu_documentation PUBLIC flexarm_fmu_core PRIVATE flexarm_warnings)
+endif()
 
 foreach(dir plant rig_adapter lqr computed_torque bang_bang)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)

@@ -17,6 +17,9 @@ add_library(flexarm_md_core STATIC
 target_include_directories(flexarm_md_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(flexarm_md_core PRIVATE flexarm_warnings)
 
+if(NOT flexarm_with_tools)  # a cross build of the FMU binaries alone (cmake/flexarm_cross.cmake)
+  return()
+endif()
 add_library(flexarm_md_xml STATIC
   xml_support.cpp
   writer.cpp

@@ -1,12 +1,20 @@
 # tools/: the command-line programs (the model CLI, the master) and their libraries.
-foreach(dir importer ssp metrics master sweep scenarios check crosscheck)
+# A cross build (FLEXARM_BINARIES_ONLY) makes the master alone: the scenarios are packed and the
+# cross-check sets written by the host's programs.
+set(tool_folders importer ssp metrics master sweep check)
+if(NOT FLEXARM_BINARIES_ONLY)
+  list(APPEND tool_folders scenarios crosscheck)
+endif()
+foreach(dir ${tool_folders})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
 endforeach()
 
-add_executable(flexarm-model flexarm_model.cpp)
-target_link_libraries(flexarm-model PRIVATE flexarm_model flexarm_warnings)
+if(NOT FLEXARM_BINARIES_ONLY)
+  add_executable(flexarm-model flexarm_model.cpp)
+  target_link_libraries(flexarm-model PRIVATE flexarm_model flexarm_warnings)
+endif()
 
 # The master: `flexarm run`, `sweep`, `info` and `check` (tools/master/cli.hpp).
 add_executable(flexarm flexarm.cpp)

@@ -8,3 +8,6 @@ target_compile_definitions(packaging_test PRIVATE FLEXARM_FMU_IDS="${fmu_list}"
 foreach(id ${fmu_ids})
   add_dependencies(packaging_test ${id}_fmu)
 endforeach()
+if(FLEXARM_CROSS)
+  target_compile_definitions(packaging_test PRIVATE FLEXARM_CROSS_PLATFORMS)
+endif()

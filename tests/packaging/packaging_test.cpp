@@ -77,9 +77,13 @@ TEST(Packaging, EveryFmuIsAZipWithTheStandardLayout) {
       if (name.back() != '/') files.insert(name);
     }
     zip_close(archive);
-    EXPECT_EQ(files, (std::set<std::string>{"modelDescription.xml", "binaries/linux64/" + id + ".so",
-                                            "documentation/index.html"}))
-        << id;
+    std::set<std::string> expected{"modelDescription.xml", "binaries/linux64/" + id + ".so",
+                                   "documentation/index.html"};
+#if defined(FLEXARM_CROSS_PLATFORMS)
+    // FLEXARM_CROSS: the win64 and 64-bit ARM binaries in the same archive (docs/platforms.md).
+    expected.insert({"binaries/win64/" + id + ".dll", "binaries/aarch64-linux/" + id + ".so"});
+#endif
+    EXPECT_EQ(files, expected) << id;
   }
 }
 
