@@ -113,6 +113,7 @@ foreach(list_file ${fmu_lists})
     list(APPEND flexarm_cross_fmu_ids ${id})
   endforeach()
 endforeach()
+set_property(GLOBAL PROPERTY FLEXARM_CROSS_FMU_IDS ${flexarm_cross_fmu_ids})
 flexarm_add_cross_platform(win64 TOOLCHAIN x86_64-w64-mingw32.cmake FOLDER win64 SUFFIX .dll EXECUTABLE_SUFFIX .exe MASTER OFF)
 flexarm_add_cross_platform(aarch64 TOOLCHAIN aarch64-linux-gnu.cmake FOLDER aarch64-linux SUFFIX .so MASTER ON
                            EXTRA_FLAGS -U__ARM_FEATURE_FMA)

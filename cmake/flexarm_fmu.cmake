@@ -71,11 +71,15 @@ function(flexarm_add_fmu id)
 
   set(stage ${FLEXARM_FMU_STAGING_DIR}/${id})
   # The cross-built binaries of the same FMU (FLEXARM_CROSS, cmake/flexarm_cross.cmake), each into
-  # its platform folder of the one archive.
+  # its platform folder of the one archive: the project's FMUs (fmu/), not the test suite's.
   set(cross_copies)
   set(cross_files)
   set(cross_targets)
   get_property(platforms GLOBAL PROPERTY FLEXARM_CROSS_PLATFORMS)
+  get_property(cross_ids GLOBAL PROPERTY FLEXARM_CROSS_FMU_IDS)
+  if(NOT id IN_LIST cross_ids)
+    set(platforms)
+  endif()
   foreach(platform ${platforms})
     get_property(folder GLOBAL PROPERTY FLEXARM_CROSS_${platform}_FOLDER)
     get_property(suffix GLOBAL PROPERTY FLEXARM_CROSS_${platform}_SUFFIX)
