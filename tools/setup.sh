@@ -3,7 +3,11 @@
 # prints the exact apt-get line), configures (warnings are errors) and builds what it runs, then
 #   (default)   runs the default closed-loop scenario (LQR, 30 deg through the rig) and prints
 #               its summary; the response is written to build/lqr_30deg.csv,
-#   --test      builds the test suite on top of the same tree and runs it with ctest,
+#   --test      builds the test suite on top of the same tree and runs it with ctest; it also
+#               turns on the cross builds (FLEXARM_CROSS, docs/platforms.md): every FMU for win64
+#               and aarch64-linux as well, the ARM master, and their tests under Wine and
+#               qemu-user (it installs the mingw-w64 and aarch64 toolchains, wine64, qemu-user,
+#               Debian's arm64 libxml2/libzip, and a deb-src line for SUNDIALS' source package),
 #   --sanitize  builds with clang, AddressSanitizer, UndefinedBehaviorSanitizer and libFuzzer
 #               coverage in build-sanitize/, runs the FMI API fuzzing of every FMU under the
 #               sanitizers, then each libFuzzer target for --fuzz-seconds (default 30) from its
@@ -50,6 +54,28 @@ packages=(cmake make g++ binutils pkg-config libeigen3-dev libsundials-dev libxm
 [ "$mode" != sanitize ] && packages+=(libopenmpi-dev openmpi-bin)
 # The sanitizer and fuzzing build needs clang and its runtime libraries (libFuzzer, ASan, UBSan).
 [ "$mode" = sanitize ] && packages+=(clang libclang-rt-14-dev)
+# The cross builds (test mode): toolchains, the programs that run their binaries, dpkg-dev for
+# `apt-get source sundials`, and the arm64 libraries the ARM master links (Debian multiarch).
+cross_packages=(g++-mingw-w64-x86-64-posix gcc-mingw-w64-x86-64-posix binutils-mingw-w64-x86-64
+                g++-aarch64-linux-gnu binutils-aarch64-linux-gnu wine64 qemu-user dpkg-dev
+                libxml2-dev:arm64 libzip-dev:arm64)
+[ "$mode" = test ] && packages+=("${cross_packages[@]}")
+# The cross builds need arm64 packages beside the amd64 ones, and Debian's source packages (the
+# SUNDIALS source, cmake/cross/fetch_sundials_source.sh): set up once, as root.
+if [ "$mode" = test ] && [ "$(id -u)" -eq 0 ]; then
+  sources_changed=0
+  if ! dpkg --print-foreign-architectures | grep -qx arm64; then
+    dpkg --add-architecture arm64
+    sources_changed=1
+  fi
+  if ! grep -rqsE "^(Types:.*deb-src|deb-src )" /etc/apt/sources.list /etc/apt/sources.list.d/; then
+    printf '%s\n' "Types: deb-src" "URIs: http://deb.debian.org/debian" "Suites: bookworm bookworm-updates" \
+      "Components: main" "Signed-By: /usr/share/keyrings/debian-archive-keyring.gpg" \
+      > /etc/apt/sources.list.d/flexarm-debian-src.sources
+    sources_changed=1
+  fi
+  [ "$sources_changed" = 1 ] && DEBIAN_FRONTEND=noninteractive apt-get update -qq
+fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -62,6 +88,7 @@ if [ ${#missing[@]} -gt 0 ]; then
     apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
   else
     echo "setup.sh: missing Debian packages; run as root:" >&2
+    [ "$mode" = test ] && echo "  dpkg --add-architecture arm64   # and a deb-src line for the Debian archive" >&2
     echo "  apt-get install -y --no-install-recommends ${missing[*]}" >&2
     exit 1
   fi
@@ -103,6 +130,9 @@ cmake -S "$root" -B "$build" -DFLEXARM_WERROR=ON -DFLEXARM_BUILD_TESTS=ON -DFLEX
   -DFLEXARM_WITH_MPI=ON -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-O2 -DNDEBUG" "-DCMAKE_C_FLAGS_RELEASE=-O2 -DNDEBUG" >/dev/null
 
 if [ "$mode" = test ]; then
+  # The cross builds and their tests come with the suite (the first command leaves the setting as
+  # it is, so that it rebuilds nothing).
+  cmake -S "$root" -B "$build" -DFLEXARM_CROSS=ON >/dev/null
   cmake --build "$build" -j "$jobs"
   cd "$build"
   ctest -j "$jobs" --output-on-failure --timeout 600
