@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <cstring>
 #include <fstream>
 #include <map>
@@ -415,7 +416,10 @@ TEST_F(HostilePackagesTest, HugeAndEntityBombParameterSetsAreRefusedInAndOutside
                                {"resources/FlexibleArm.fmu", plantFmu()}};
   Entries withHuge = plantAndSystem;
   withHuge.emplace_back("resources/set.ssv", huge);
-  ASSERT_LT(fs::file_size(package("huge_set.ssp", withHuge)), 1u << 20);  // deflated to almost nothing
+  // Deflated to almost nothing: the package is hardly larger than the same one without the set
+  // (the plant FMU is 1.9 MB deflated with the cross-built win64 and ARM binaries, FLEXARM_CROSS).
+  const std::uintmax_t withoutSet = fs::file_size(package("plain.ssp", plantAndSystem));
+  ASSERT_LT(fs::file_size(package("huge_set.ssp", withHuge)), withoutSet + (1u << 20));
   expectCleanRefusal({"run", input("huge_set.ssp").string()}, "is larger than the limit of 16777216 bytes");
   Entries withBomb = plantAndSystem;
   withBomb.emplace_back("resources/set.ssv", billionLaughs());
