@@ -15,6 +15,7 @@ add_library(flexarm_report STATIC
   rig_gap_section.cpp
   move_section.cpp
   robustness_section.cpp
+  two_link_section.cpp
   report_command.cpp)
 target_include_directories(flexarm_report PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(flexarm_report PUBLIC flexarm_sweep flexarm_control flexarm_model PRIVATE flexarm_warnings)

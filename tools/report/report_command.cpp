@@ -133,6 +133,8 @@ int runReportCommand(const std::vector<std::string>& arguments) {
   content.sections.push_back(controllerSection(context));
   step("robustness maps");
   content.sections.push_back(robustnessSection(context));
+  step("the two-link arm");
+  content.sections.push_back(twoLinkSection(context));
 
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   content.notes.push_back(std::string("Made by `flexarm report") + (context.quick ? " --quick" : "") + "` in " +

@@ -23,6 +23,9 @@ Section rigSpectraSection(const ReportContext& context);
 Section controllerSection(const ReportContext& context);
 // The gap in mode 1 between the converged model and the rig: the candidates fitted.
 Section rigGapSection(const ReportContext& context);
+// The second seed's own arm: link frequencies, the +30/-30 deg manoeuvre open loop, under computed
+// torque and under LQR.
+Section twoLinkSection(const ReportContext& context);
 // The 20 g designs over plant payload and hub inertia.
 Section robustnessSection(const ReportContext& context);
 
