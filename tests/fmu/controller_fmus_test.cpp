@@ -11,7 +11,8 @@ using flexarm::test::projectFmu;
 using flexarm::test::vr;
 
 TEST(ControllerFmus, EveryProjectFmuRunsTheStandardSequenceOverItsDefaultExperiment) {
-  for (const char* id : {"FlexibleArm", "TwoLinkArm", "BangBangTorque", "RigAdapter", "LqrController", "ComputedTorqueController"}) {
+  for (const char* id : {"FlexibleArm", "TwoLinkArm", "BangBangTorque", "RigAdapter", "LqrController", "ComputedTorqueController",
+                         "TwoLinkComputedTorque"}) {
     const importer::FmuPackage package(projectFmu(id));
     const auto& experiment = package.description().defaultExperiment;
     ASSERT_TRUE(experiment.stopTime && experiment.stepSize) << id;

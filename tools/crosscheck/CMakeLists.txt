@@ -11,17 +11,19 @@ add_library(flexarm_crosscheck_sets STATIC
   two_link_arm_reference.cpp
   rig_adapter_reference.cpp
   lqr_reference.cpp
-  computed_torque_reference.cpp)
+  computed_torque_reference.cpp
+  two_link_computed_torque_reference.cpp)
 target_include_directories(flexarm_crosscheck_sets PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(flexarm_crosscheck_sets
-  PUBLIC flexarm_check flexarm_model flexarm_two_link flexarm_control
+  PUBLIC flexarm_check flexarm_model flexarm_two_link flexarm_control flexarm_two_link_control
   PRIVATE flexarm_warnings)
 
 add_executable(flexarm-crosscheck crosscheck_main.cpp)
 target_link_libraries(flexarm-crosscheck PRIVATE flexarm_crosscheck_sets flexarm_warnings)
 
 set(crosscheck_outputs)
-foreach(model BangBangTorque FlexibleArm TwoLinkArm RigAdapter LqrController ComputedTorqueController)
+foreach(model BangBangTorque FlexibleArm TwoLinkArm RigAdapter LqrController ComputedTorqueController
+                TwoLinkComputedTorque)
   list(APPEND crosscheck_outputs ${FLEXARM_CROSSCHECK_DIR}/${model}/${model}_ref.csv
                                  ${FLEXARM_CROSSCHECK_DIR}/${model}/${model}_ref.opt)
   if(NOT model STREQUAL "BangBangTorque")

@@ -45,5 +45,6 @@ CrossCheckSet twoLinkArmCrossCheck();
 CrossCheckSet rigAdapterCrossCheck();
 CrossCheckSet lqrControllerCrossCheck();
 CrossCheckSet computedTorqueControllerCrossCheck();
+CrossCheckSet twoLinkComputedTorqueCrossCheck();
 
 }  // namespace flexarm::crosscheck
