@@ -222,7 +222,9 @@ void TwoLinkComputedTorqueSlave::saveState(StateWriter& w) const {
 
 void TwoLinkComputedTorqueSlave::restoreState(StateReader& r) {
   const SlaveTime restored = SlaveTime::read(r);
-  const Eigen::Vector2d angle(r.f64(), r.f64());
+  const double angle1 = r.f64();  // one read per statement: argument order is unspecified
+  const double angle2 = r.f64();
+  const Eigen::Vector2d angle(angle1, angle2);
   if (!std::isfinite(restored.start) || !std::isfinite(restored.now) || !angle.allFinite())
     throw Error(ErrorCode::Parse, "FMU state: the two-link computed-torque controller's state is not finite");
   const Eigen::Vector2d previous = startAngle_;

@@ -67,3 +67,7 @@ get_property(project_fmus GLOBAL PROPERTY FLEXARM_FMUS)
 foreach(id ${project_fmus})
   add_dependencies(closed_loop_scenarios_test ${id}_fmu)
 endforeach()
+
+# The two-link scenarios against the two-link libraries run directly.
+flexarm_add_master_test(two_link_scenarios_test FMUS LIBS flexarm_two_link_control)
+add_dependencies(two_link_scenarios_test TwoLinkArm_fmu TwoLinkComputedTorque_fmu)

@@ -1,0 +1,138 @@
+// The two-link scenarios (tools/scenarios/two_link_*.ssd) run by the master through the packaged
+// TwoLinkArm and TwoLinkComputedTorque FMUs: the seed 002 manoeuvre (+30 deg, -30 deg) reaches
+// its targets, and each run equals the same closed loop simulated directly on the libraries.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "controllers/two_link_computed_torque.hpp"
+#include "master_test_support.hpp"
+#include "model/two_link/arm.hpp"
+#include "model/two_link/cvode_stepper.hpp"
+#include "tools/importer/temporary_folder.hpp"
+#include "tools/master/run.hpp"
+
+using namespace flexarm::master;
+using namespace flexarm::master::testing;
+namespace importer = flexarm::importer;
+namespace tl = flexarm::model::two_link;
+namespace control = flexarm::control;
+
+namespace {
+
+constexpr double kDegree = std::numbers::pi / 180;
+constexpr double kStep = 1e-3;  // the scenarios' step
+constexpr int kSteps = 3000;    // 0 to 3 s
+
+Csv runScenario(const std::string& file) {
+  const importer::TemporaryFolder folder("flexarm-two-link-scenario-test-");
+  RunOptions options;
+  options.systemFile = shippedScenario(file);
+  options.outputFile = folder.path() / (file + ".csv");
+  RunHooks hooks;
+  hooks.fmuLog = silentLog();
+  runSystem(options, hooks);
+  return readCsv(*options.outputFile);
+}
+
+// Half the peak-to-peak value of a column from `from` on.
+double residual(const Csv& csv, const std::string& column, double from) {
+  const auto t = csv.values("time"), v = csv.values(column);
+  double lo = 1e300, hi = -1e300;
+  for (std::size_t i = 0; i < t.size(); ++i)
+    if (t[i] >= from) {
+      lo = std::min(lo, v[i]);
+      hi = std::max(hi, v[i]);
+    }
+  return (hi - lo) / 2;
+}
+
+struct Direct {
+  std::vector<Eigen::Vector2d> theta, tip;  // at t_k, k = 0..kSteps
+};
+
+// The scenario's loop on the libraries: the coupled arm at the TwoLinkArm start values from rest
+// at (0, 0), eq 60 plus the scenarios' PD (30, 4 N m/rad; 3, 0.4 N m s/rad) at each t_k, held.
+Direct directLoop(bool boundBraking) {
+  const tl::TwoLinkParameters p;  // the plant's and the design's start values, coupled
+  const tl::TwoLinkArm arm(p);
+  control::TwoLinkComputedTorqueSpecification spec;
+  spec.boundBraking = boundBraking;
+  const control::TwoLinkComputedTorqueDesign design = control::designTwoLinkComputedTorque(arm, spec);
+  const Eigen::Vector2d kp(30, 4), kd(3, 0.4);
+  tl::TwoLinkCvodeStepper stepper(arm, flexarm::model::CvodeOptions{1e-8, 1e-10, 500000, 5});
+  Eigen::VectorXd x = arm.equilibriumState(Eigen::Vector2d::Zero());
+  const Eigen::Index n = arm.coordinateCount();
+  Direct out;
+  for (int k = 0; k <= kSteps; ++k) {
+    const double t = k * kStep;
+    const Eigen::Vector2d theta = x.head<2>(), velocity = x.segment<2>(n);
+    out.theta.push_back(theta);
+    out.tip.push_back(arm.observe(x).tipDeflection);
+    if (k == kSteps) break;
+    const Eigen::Vector2d torque = design.torque(p, t) + kp.cwiseProduct(design.desiredAngle(t) - theta) +
+                                   kd.cwiseProduct(design.desiredVelocity(t) - velocity);
+    stepper.advance(x, torque, kStep);
+  }
+  return out;
+}
+
+void expectEqualsDirect(const Csv& csv, const Direct& direct) {
+  const auto t = csv.values("time");
+  ASSERT_EQ(t.size(), direct.theta.size());
+  const auto a1 = csv.values("plant.jointAngle[1]"), a2 = csv.values("plant.jointAngle[2]");
+  const auto u1 = csv.values("plant.tipDeflection[1]"), u2 = csv.values("plant.tipDeflection[2]");
+  double angleGap = 0, tipGap = 0;
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    angleGap = std::max({angleGap, std::abs(a1[k] - direct.theta[k](0)), std::abs(a2[k] - direct.theta[k](1))});
+    tipGap = std::max({tipGap, std::abs(u1[k] - direct.tip[k](0)), std::abs(u2[k] - direct.tip[k](1))});
+  }
+  // The same torques through the same stepper: only the CSV's printed digits and the master's
+  // communication times (t0 + k h against k h at the switches) may differ.
+  EXPECT_LT(angleGap, 1e-9);
+  EXPECT_LT(tipGap, 1e-11);
+}
+
+void expectTargetsReached(const Csv& csv) {
+  // The seed's manoeuvre: +30 deg and -30 deg. The PD holds the joints against the gravity the
+  // rigid eq 60 misses (link 1's sag, 27 mm: a moment the 30 N m/rad gain resists): within 0.5 deg.
+  EXPECT_NEAR(csv.values("plant.jointAngle[1]").back(), 30 * kDegree, 0.5 * kDegree);
+  EXPECT_NEAR(csv.values("plant.jointAngle[2]").back(), -30 * kDegree, 0.5 * kDegree);
+  EXPECT_NEAR(csv.values("controller.desiredJointAngle[1]").back(), 30 * kDegree, 1e-12);
+  EXPECT_NEAR(csv.values("controller.desiredJointAngle[2]").back(), -30 * kDegree, 1e-12);
+  // Residual tip vibration after the move (it ends at 0.1 + 1.18 s) under the seed's bounds,
+  // 24 mm and 8 mm.
+  EXPECT_LT(residual(csv, "plant.tipDeflection[1]", 1.5), 24e-3);
+  EXPECT_LT(residual(csv, "plant.tipDeflection[2]", 1.5), 8e-3);
+}
+
+}  // namespace
+
+TEST(TwoLinkScenarios, OpenLoopReachesTheSeedsTargetsAndEqualsTheLibraries) {
+  const Csv csv = runScenario("two_link_open_loop.ssd");
+  expectTargetsReached(csv);
+  expectEqualsDirect(csv, directLoop(false));
+}
+
+TEST(TwoLinkScenarios, ComputedTorqueReachesTheSeedsTargetsAndEqualsTheLibraries) {
+  const Csv csv = runScenario("two_link_computed_torque.ssd");
+  expectTargetsReached(csv);
+  expectEqualsDirect(csv, directLoop(true));
+}
+
+TEST(TwoLinkScenarios, TheSeedsBoundsDoNotBindOnThisArmSoBothRunsAreTheSame) {
+  // The predicted residual of the unbounded move is below both bounds, so the braking stays at
+  // the acceleration (b = a) and the rotation at the uncontrolled 1.18 s: the two runs coincide.
+  const tl::TwoLinkArm arm{tl::TwoLinkParameters{}};
+  control::TwoLinkComputedTorqueSpecification spec;
+  spec.boundBraking = false;
+  const control::TwoLinkComputedTorqueDesign unbounded = control::designTwoLinkComputedTorque(arm, spec);
+  ASSERT_LT(unbounded.residualAmplitude(0), 24e-3);
+  ASSERT_LT(unbounded.residualAmplitude(1), 8e-3);
+  const Csv open = runScenario("two_link_open_loop.ssd");
+  const Csv bounded = runScenario("two_link_computed_torque.ssd");
+  EXPECT_EQ(open.values("plant.jointAngle[1]"), bounded.values("plant.jointAngle[1]"));
+  EXPECT_EQ(open.values("plant.tipDeflection[1]"), bounded.values("plant.tipDeflection[1]"));
+}
