@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "controllers/two_link_computed_torque.hpp"
@@ -95,7 +96,23 @@ void expectEqualsDirect(const Csv& csv, const Direct& direct) {
   EXPECT_LT(tipGap, 1e-11);
 }
 
+// The time from which joint j stays within `band` of its target.
+double reachedFor(const Csv& csv, const std::string& column, double target, double band) {
+  const auto t = csv.values("time"), v = csv.values(column);
+  for (std::size_t i = t.size(); i-- > 0;)
+    if (std::abs(v[i] - target) > band) return i + 1 < t.size() ? t[i + 1] : t.back();
+  return t.front();
+}
+
 void expectTargetsReached(const Csv& csv) {
+  // The figures of docs/two_link.md (ctest -V prints them; the move starts at 0.1 s).
+  std::printf("final angles %.3f and %.3f deg; within 0.5 deg from %.3f s and %.3f s; residual tip "
+              "amplitude from 1.5 s %.3f mm and %.3f mm, from 2 s %.3f mm and %.3f mm\n",
+              csv.values("plant.jointAngle[1]").back() / kDegree, csv.values("plant.jointAngle[2]").back() / kDegree,
+              reachedFor(csv, "plant.jointAngle[1]", 30 * kDegree, 0.5 * kDegree),
+              reachedFor(csv, "plant.jointAngle[2]", -30 * kDegree, 0.5 * kDegree),
+              residual(csv, "plant.tipDeflection[1]", 1.5) * 1e3, residual(csv, "plant.tipDeflection[2]", 1.5) * 1e3,
+              residual(csv, "plant.tipDeflection[1]", 2.0) * 1e3, residual(csv, "plant.tipDeflection[2]", 2.0) * 1e3);
   // The seed's manoeuvre: +30 deg and -30 deg. The PD holds the joints against the gravity the
   // rigid eq 60 misses (link 1's sag, 27 mm: a moment the 30 N m/rad gain resists): within 0.5 deg.
   EXPECT_NEAR(csv.values("plant.jointAngle[1]").back(), 30 * kDegree, 0.5 * kDegree);
