@@ -15,7 +15,7 @@ target_link_libraries(flexarm_fmu_core PUBLIC flexarm_md_core flexarm_fmi2_heade
 add_library(flexarm_fmu_documentation STATIC documentation.cpp)
 target_link_libraries(flexarm_fmu_documentation PUBLIC flexarm_fmu_core PRIVATE flexarm_warnings)
 
-foreach(dir plant two_link_plant rig_adapter lqr computed_torque two_link_computed_torque bang_bang)
+foreach(dir plant two_link_plant rig_adapter lqr computed_torque two_link_computed_torque two_link_lqr bang_bang)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

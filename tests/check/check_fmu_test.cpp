@@ -19,7 +19,7 @@ using namespace testing;
 using Rules = std::vector<std::string>;
 
 const std::vector<std::string> kProjectFmus = {"FlexibleArm", "TwoLinkArm", "BangBangTorque", "RigAdapter", "LqrController",
-                                               "ComputedTorqueController", "TwoLinkComputedTorque"};
+                                               "ComputedTorqueController", "TwoLinkComputedTorque", "TwoLinkLqr"};
 
 bool hasStage(const CheckReport& report, const std::string& text) {
   return std::any_of(report.stages.begin(), report.stages.end(),

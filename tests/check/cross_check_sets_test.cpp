@@ -18,7 +18,7 @@ namespace {
 using namespace check::testing;
 
 const std::vector<std::string> kModels = {"FlexibleArm", "TwoLinkArm", "BangBangTorque", "RigAdapter", "LqrController",
-                                          "ComputedTorqueController", "TwoLinkComputedTorque"};
+                                          "ComputedTorqueController", "TwoLinkComputedTorque", "TwoLinkLqr"};
 
 // The value of column `name` of a series at its first row with time >= t.
 double at(const check::TimeSeries& s, const std::string& name, double t) {

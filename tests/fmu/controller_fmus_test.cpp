@@ -12,7 +12,7 @@ using flexarm::test::vr;
 
 TEST(ControllerFmus, EveryProjectFmuRunsTheStandardSequenceOverItsDefaultExperiment) {
   for (const char* id : {"FlexibleArm", "TwoLinkArm", "BangBangTorque", "RigAdapter", "LqrController", "ComputedTorqueController",
-                         "TwoLinkComputedTorque"}) {
+                         "TwoLinkComputedTorque", "TwoLinkLqr"}) {
     const importer::FmuPackage package(projectFmu(id));
     const auto& experiment = package.description().defaultExperiment;
     ASSERT_TRUE(experiment.stopTime && experiment.stepSize) << id;

@@ -70,4 +70,4 @@ endforeach()
 
 # The two-link scenarios against the two-link libraries run directly.
 flexarm_add_master_test(two_link_scenarios_test FMUS LIBS flexarm_two_link_control)
-add_dependencies(two_link_scenarios_test TwoLinkArm_fmu TwoLinkComputedTorque_fmu)
+add_dependencies(two_link_scenarios_test TwoLinkArm_fmu TwoLinkComputedTorque_fmu TwoLinkLqr_fmu)

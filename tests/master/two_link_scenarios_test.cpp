@@ -4,11 +4,14 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
 
+#include "controllers/sampled_design.hpp"
 #include "controllers/two_link_computed_torque.hpp"
+#include "controllers/two_link_lqr.hpp"
 #include "master_test_support.hpp"
 #include "model/two_link/arm.hpp"
 #include "model/two_link/cvode_stepper.hpp"
@@ -55,8 +58,10 @@ struct Direct {
 };
 
 // The scenario's loop on the libraries: the coupled arm at the TwoLinkArm start values from rest
-// at (0, 0), eq 60 plus the scenarios' PD (30, 4 N m/rad; 3, 0.4 N m s/rad) at each t_k, held.
-Direct directLoop(bool boundBraking) {
+// at (0, 0), eq 60 plus the scenarios' PD (30, 4 N m/rad; 3, 0.4 N m s/rad) at each t_k, held;
+// with `lqr`, minus K_j qhat_j of each link's observer (seed weights), the master's propagation
+// at t_k feeding the observer the feed-forward and deflection of t_k.
+Direct directLoop(bool boundBraking, bool lqr = false) {
   const tl::TwoLinkParameters p;  // the plant's and the design's start values, coupled
   const tl::TwoLinkArm arm(p);
   control::TwoLinkComputedTorqueSpecification spec;
@@ -66,15 +71,42 @@ Direct directLoop(bool boundBraking) {
   tl::TwoLinkCvodeStepper stepper(arm, flexarm::model::CvodeOptions{1e-8, 1e-10, 500000, 5});
   Eigen::VectorXd x = arm.equilibriumState(Eigen::Vector2d::Zero());
   const Eigen::Index n = arm.coordinateCount();
+  const control::TwoLinkLqrWeights weights;  // mu = 2, eta = sqrt 2
+  const std::array<control::LinkLqrDesign, 2> links{control::designLinkLqr(arm, 1, weights),
+                                                    control::designLinkLqr(arm, 2, weights)};
+  std::array<control::SampledPlant, 2> observer;
+  std::array<Eigen::VectorXd, 2> estimate;
+  for (std::size_t i = 0; i < 2; ++i) {
+    const control::FlexibleSubsystem& s = links[i].subsystem;
+    Eigen::MatrixXd g(s.A.rows(), 2);
+    g << s.B, links[i].observerGain;
+    observer[i] = control::discretisePlant(s.A - s.B * links[i].gain - links[i].observerGain * s.C, g, kStep);
+    estimate[i] = Eigen::VectorXd::Zero(s.A.rows());
+  }
+  Eigen::Vector2d startTorque, startTip;
   Direct out;
   for (int k = 0; k <= kSteps; ++k) {
     const double t = k * kStep;
     const Eigen::Vector2d theta = x.head<2>(), velocity = x.segment<2>(n);
+    const Eigen::Vector2d tip = arm.observe(x).tipDeflection;
     out.theta.push_back(theta);
-    out.tip.push_back(arm.observe(x).tipDeflection);
+    out.tip.push_back(tip);
     if (k == kSteps) break;
-    const Eigen::Vector2d torque = design.torque(p, t) + kp.cwiseProduct(design.desiredAngle(t) - theta) +
-                                   kd.cwiseProduct(design.desiredVelocity(t) - velocity);
+    const Eigen::Vector2d feedforward = design.torque(p, t) + kp.cwiseProduct(design.desiredAngle(t) - theta) +
+                                        kd.cwiseProduct(design.desiredVelocity(t) - velocity);
+    Eigen::Vector2d torque = feedforward;
+    if (lqr) {
+      if (k == 0) {
+        startTorque = feedforward;
+        startTip = tip;
+      }
+      for (std::size_t i = 0; i < 2; ++i) {
+        const auto j = static_cast<Eigen::Index>(i);
+        torque(j) -= (links[i].gain * estimate[i])(0);  // eq 88
+        estimate[i] = observer[i].A * estimate[i] +
+                      observer[i].B * Eigen::Vector2d(feedforward(j) - startTorque(j), tip(j) - startTip(j));
+      }
+    }
     stepper.advance(x, torque, kStep);
   }
   return out;
@@ -152,4 +184,16 @@ TEST(TwoLinkScenarios, TheSeedsBoundsDoNotBindOnThisArmSoBothRunsAreTheSame) {
   const Csv bounded = runScenario("two_link_computed_torque.ssd");
   EXPECT_EQ(open.values("plant.jointAngle[1]"), bounded.values("plant.jointAngle[1]"));
   EXPECT_EQ(open.values("plant.tipDeflection[1]"), bounded.values("plant.tipDeflection[1]"));
+}
+
+TEST(TwoLinkScenarios, LqrReachesTheSeedsTargetsAndEqualsTheLibraries) {
+  const Csv csv = runScenario("two_link_lqr.ssd");
+  expectTargetsReached(csv);
+  expectEqualsDirect(csv, directLoop(true, true));
+  // The LQR acts: the joint torques differ from the computed-torque controller's feed-forward.
+  const auto applied = csv.values("plant.torque[1]"), feedforward = csv.values("controller.torque[1]");
+  double largest = 0;
+  for (std::size_t k = 0; k < applied.size(); ++k) largest = std::max(largest, std::abs(applied[k] - feedforward[k]));
+  std::printf("largest LQR correction on joint 1: %.3g N m\n", largest);
+  EXPECT_GT(largest, 0.0);
 }

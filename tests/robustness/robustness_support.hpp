@@ -22,7 +22,7 @@ namespace flexarm::robustness {
 
 inline const std::vector<std::string>& projectFmuIds() {
   static const std::vector<std::string> ids{"FlexibleArm", "BangBangTorque", "RigAdapter", "LqrController",
-                                            "ComputedTorqueController", "TwoLinkComputedTorque"};
+                                            "ComputedTorqueController", "TwoLinkComputedTorque", "TwoLinkLqr"};
   return ids;
 }
 

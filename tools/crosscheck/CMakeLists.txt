@@ -12,7 +12,8 @@ add_library(flexarm_crosscheck_sets STATIC
   rig_adapter_reference.cpp
   lqr_reference.cpp
   computed_torque_reference.cpp
-  two_link_computed_torque_reference.cpp)
+  two_link_computed_torque_reference.cpp
+  two_link_lqr_reference.cpp)
 target_include_directories(flexarm_crosscheck_sets PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(flexarm_crosscheck_sets
   PUBLIC flexarm_check flexarm_model flexarm_two_link flexarm_control flexarm_two_link_control
@@ -23,7 +24,7 @@ target_link_libraries(flexarm-crosscheck PRIVATE flexarm_crosscheck_sets flexarm
 
 set(crosscheck_outputs)
 foreach(model BangBangTorque FlexibleArm TwoLinkArm RigAdapter LqrController ComputedTorqueController
-                TwoLinkComputedTorque)
+                TwoLinkComputedTorque TwoLinkLqr)
   list(APPEND crosscheck_outputs ${FLEXARM_CROSSCHECK_DIR}/${model}/${model}_ref.csv
                                  ${FLEXARM_CROSSCHECK_DIR}/${model}/${model}_ref.opt)
   if(NOT model STREQUAL "BangBangTorque")

@@ -46,5 +46,6 @@ CrossCheckSet rigAdapterCrossCheck();
 CrossCheckSet lqrControllerCrossCheck();
 CrossCheckSet computedTorqueControllerCrossCheck();
 CrossCheckSet twoLinkComputedTorqueCrossCheck();
+CrossCheckSet twoLinkLqrCrossCheck();
 
 }  // namespace flexarm::crosscheck

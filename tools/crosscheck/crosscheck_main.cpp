@@ -18,7 +18,8 @@ int main(int argc, char** argv) {
     const std::filesystem::path folder(argv[1]);
     const std::vector<std::function<CrossCheckSet()>> sets = {bangBangTorqueCrossCheck, flexibleArmCrossCheck, twoLinkArmCrossCheck,
                                                               rigAdapterCrossCheck, lqrControllerCrossCheck,
-                                                              computedTorqueControllerCrossCheck, twoLinkComputedTorqueCrossCheck};
+                                                              computedTorqueControllerCrossCheck, twoLinkComputedTorqueCrossCheck,
+                                                              twoLinkLqrCrossCheck};
     for (const auto& make : sets) {
       const CrossCheckSet set = make();
       writeCrossCheckSet(set, folder);

@@ -1,0 +1,3 @@
+add_library(flexarm_two_link_lqr_slave STATIC two_link_lqr_slave.cpp)
+target_link_libraries(flexarm_two_link_lqr_slave PUBLIC flexarm_fmu_core flexarm_two_link_computed_torque_slave flexarm_two_link_control PRIVATE flexarm_warnings)
+flexarm_add_fmu(TwoLinkLqr DEFINITION twoLinkLqrFmu LIBS flexarm_two_link_lqr_slave)
