@@ -43,6 +43,7 @@ CrossCheckSet twoLinkLqrCrossCheck() {
   const Eigen::Vector2d holding = plant.holdingTorque(Eigen::Vector2d::Zero());
   std::array<Eigen::VectorXd, 2> estimate{Eigen::VectorXd::Zero(6), Eigen::VectorXd::Zero(6)};
   const Eigen::Vector2d startDeflection = plant.observe(x).tipDeflection;
+  Eigen::Vector2d startTorque = holding;
   check::TimeSeries inputs = emptySeries(
       {"feedforwardTorque[1]", "feedforwardTorque[2]", "measuredTipDeflection[1]", "measuredTipDeflection[2]"});
   set.reference = emptySeries({"torque[1]", "torque[2]", "estimatedTipDeflection[1]", "estimatedTipDeflection[2]"});
@@ -56,12 +57,13 @@ CrossCheckSet twoLinkLqrCrossCheck() {
       torque(j) = ff(j) - (design[i].gain * estimate[i])(0);  // eq 88
       estimated(j) = (design[i].subsystem.C * estimate[i])(0);
     }
+    if (k == 0) startTorque = ff;  // the FMU takes tau_ff(t0) when initialisation ends (pulse on)
     appendRow(inputs, t, {ff(0), ff(1), y(0), y(1)});
     appendRow(set.reference, t, {torque(0), torque(1), estimated(0), estimated(1)});
     if (k == plan.steps) break;
     for (std::size_t i = 0; i < 2; ++i) {
       const auto j = static_cast<Eigen::Index>(i);
-      const Eigen::Vector2d u(ff(j) - holding(j), y(j) - startDeflection(j));
+      const Eigen::Vector2d u(ff(j) - startTorque(j), y(j) - startDeflection(j));
       estimate[i] = observer[i].A * estimate[i] + observer[i].B * u;
     }
     stepper.advance(x, torque, plan.stepFrom(k));
