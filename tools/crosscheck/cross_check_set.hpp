@@ -45,5 +45,7 @@ CrossCheckSet twoLinkArmCrossCheck();
 CrossCheckSet rigAdapterCrossCheck();
 CrossCheckSet lqrControllerCrossCheck();
 CrossCheckSet computedTorqueControllerCrossCheck();
+CrossCheckSet twoLinkComputedTorqueCrossCheck();
+CrossCheckSet twoLinkLqrCrossCheck();
 
 }  // namespace flexarm::crosscheck
