@@ -69,8 +69,11 @@ Section twoLinkSection(const ReportContext& context) {
   }
 
   Figure moves{"two_link_moves", "The seed's manoeuvre: link 1 by +30 deg, link 2 by -30 deg", "seed 002 figures 6-12",
-               "Joint angles, tip deflections of both links and joint torques, open loop (the rigid feed-forward "
-               "torque), under computed torque with its bounded braking torque and under the per-link LQR.",
+               "Joint angles, tip deflections of both links and joint torques: 'open loop' is the rigid "
+               "feed-forward torque of a quintic path with a weak joint PD (feed-forward alone drifts under "
+               "gravity), computed torque adds the bounded braking of eq 62, LQR the per-link correction of "
+               "eqs 87-88 with its observer. On this arm the seed's bounds (24 mm, 8 mm) do not bind and the "
+               "seed's weights (mu = 2, eta = sqrt 2 in SI units) barely act, so the three moves nearly coincide.",
                {}, {}, {}, 3, {}};
   std::vector<Panel> panels = {
       {"joint 1", "time (s)", "theta1 (deg)"}, {"link 1 tip", "time (s)", "u1(l1) (mm)"}, {"torque 1", "time (s)", "tau1 (N m)"},
