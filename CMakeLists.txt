@@ -28,6 +28,10 @@ option(FLEXARM_CROSS "Also build every FMU for win64 and aarch64-linux and the m
 # binaries and, with FLEXARM_BUILD_MASTER, the master; nothing that must run at build time.
 option(FLEXARM_BINARIES_ONLY "Build only the FMU binaries (and the master) for the toolchain's target" OFF)
 option(FLEXARM_BUILD_MASTER "With FLEXARM_BINARIES_ONLY: build the master as well" ON)
+# `flexarm report` runs the model library's studies beside the seeds' figures and draws them with
+# python3-matplotlib; the cross-built masters leave it out (it is a Linux tool, and it would
+# compile the report and its studies twice more in every CI run).
+option(FLEXARM_WITH_REPORT "The master's `flexarm report` command" ON)
 set(FLEXARM_PREBUILT_CORE_DIR "" CACHE PATH
     "An ordinary build folder whose flexarm_model and flexarm_control this build links instead of compiling them (cmake/flexarm_prebuilt_core.cmake)")
 set(FLEXARM_FMI2_SCHEMA_DIR "${CMAKE_SOURCE_DIR}/../shared/fmi2-schema" CACHE PATH
@@ -46,7 +50,20 @@ find_package(SUNDIALS 6 REQUIRED CONFIG)
 find_package(Threads REQUIRED)
 # libxml2 and libzip are for the description writer, the master and the checker: never inside an
 # FMU binary (modelDescription/CMakeLists.txt), so a cross build of the FMUs alone needs neither.
-if(flexarm_with_tools)
+set(FLEXARM_STATIC_LIBRARIES_DIR "" CACHE PATH
+    "A prefix with static libxml2 and libzip for the master (the win64 cross build, cmake/cross/win64_master_libraries.cmake)")
+if(flexarm_with_tools AND FLEXARM_STATIC_LIBRARIES_DIR)
+  # The same target names as the Debian packages give, so that nothing else changes.
+  set(static_dir ${FLEXARM_STATIC_LIBRARIES_DIR})
+  add_library(LibXml2::LibXml2 STATIC IMPORTED)
+  set_target_properties(LibXml2::LibXml2 PROPERTIES IMPORTED_LOCATION ${static_dir}/lib/libxml2.a
+    INTERFACE_INCLUDE_DIRECTORIES ${static_dir}/include/libxml2 INTERFACE_COMPILE_DEFINITIONS LIBXML_STATIC
+    INTERFACE_LINK_LIBRARIES "$<$<BOOL:${WIN32}>:ws2_32>")
+  add_library(PkgConfig::LIBZIP STATIC IMPORTED)
+  set_target_properties(PkgConfig::LIBZIP PROPERTIES IMPORTED_LOCATION ${static_dir}/lib/libzip.a
+    INTERFACE_INCLUDE_DIRECTORIES ${static_dir}/include INTERFACE_COMPILE_DEFINITIONS ZIP_STATIC
+    INTERFACE_LINK_LIBRARIES "${ZLIB_LIBRARY}")
+elseif(flexarm_with_tools)
   find_package(LibXml2 REQUIRED)
   # Debian's libzip CMake package insists on the zipcmp/zipmerge/ziptool programs being installed;
   # pkg-config finds the library without them.
@@ -61,7 +78,10 @@ add_compile_options(-ffunction-sections -fdata-sections)
 
 add_library(flexarm_warnings INTERFACE)
 target_compile_options(flexarm_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
-                       -Wno-sign-conversion $<$<BOOL:${FLEXARM_WERROR}>:-Werror>)
+                       -Wno-sign-conversion $<$<BOOL:${FLEXARM_WERROR}>:-Werror>
+                       # mingw-w64's GCC 12 libstdc++ sees overlapping memcpy in plain string
+                       # concatenation at -O2 (GCC bug 105329, a false positive)
+                       $<$<AND:$<BOOL:${WIN32}>,$<CXX_COMPILER_ID:GNU>>:-Wno-restrict>)
 if(FLEXARM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

@@ -1,7 +1,7 @@
 # FLEXARM_CROSS: every FMU also for win64 (mingw-w64) and 64-bit ARM Linux (aarch64), and the
-# master for ARM, as sub-builds of this same source tree (docs/platforms.md).
+# master for both, as sub-builds of this same source tree (docs/platforms.md).
 #
-#   sundials_source       Debian's source package of the host's SUNDIALS (cross/fetch_sundials_source.sh)
+#   sundials_source       Debian's source package of the host's SUNDIALS (cross/fetch_debian_source.sh)
 #   sundials_<platform>   its CVODE (with the serial vector, dense matrix and linear solver it
 #                         carries), static, into build/cross/<platform>/sundials-install
 #   flexarm_cross_<platform>  this tree with FLEXARM_BINARIES_ONLY and the platform's toolchain
@@ -9,13 +9,15 @@
 #                         runs at build time. The host build writes the descriptions and packs
 #                         every platform's binary into the one .fmu (cmake/flexarm_fmu.cmake).
 #
-# Fused multiply-add is kept out of the cross builds: aarch64 has it, and a fused a*b+c rounds once
-# where x86-64's baseline (no FMA: linux64 and win64) rounds twice. Two ways in, both closed:
+# Fused multiply-add is kept out of the cross builds where flags can reach it: aarch64 has it, and a
+# fused a*b+c rounds once where x86-64's baseline (no FMA: linux64 and win64) rounds twice.
 #   - GCC contracts a*b+c by default in C++ (-ffp-contract=fast): -ffp-contract=off;
-#   - Eigen's NEON kernels call vfmaq_f64 explicitly when __ARM_FEATURE_FMA is defined
-#     (Eigen/src/Core/arch/NEON/PacketMath.h, pmadd): -U__ARM_FEATURE_FMA makes them multiply and
-#     add as its SSE2 kernels do. Measured with both on (docs/platforms.md): FlexibleArm's outputs
-#     differed from linux64 by up to 7.8e-12 relative, 11 of 8008 samples bit-identical.
+#   - Eigen's NEON packet pmadd calls vfmaq_f64 when __ARM_FEATURE_FMA is defined
+#     (Eigen/src/Core/arch/NEON/PacketMath.h): -U__ARM_FEATURE_FMA.
+# What remains on ARM is Eigen's NEON kernels themselves: they order a product's operations
+# differently from the SSE2 ones (with vectorisation off on both, the two platforms' products,
+# factorisations and eigensolvers are bit-identical), so the ARM results differ from linux64's in
+# the last bits (docs/platforms.md).
 include(ExternalProject)
 
 set(FLEXARM_CROSS_FP_CONTRACT off CACHE STRING "-ffp-contract= of the cross builds (off: the same rounding as linux64)")
@@ -25,7 +27,7 @@ set(flexarm_sundials_source ${flexarm_cross_dir}/sundials-src)
 ExternalProject_Add(sundials_source
   PREFIX ${flexarm_cross_dir}/sundials-source
   SOURCE_DIR ${flexarm_sundials_source}
-  DOWNLOAD_COMMAND ${PROJECT_SOURCE_DIR}/cmake/cross/fetch_sundials_source.sh ${flexarm_sundials_source}
+  DOWNLOAD_COMMAND ${PROJECT_SOURCE_DIR}/cmake/cross/fetch_debian_source.sh libsundials-dev sundials ${flexarm_sundials_source} "6.4.*"
   CONFIGURE_COMMAND "" BUILD_COMMAND "" INSTALL_COMMAND "")
 
 # The sub-builds share the caller's make job server ($(MAKE)), so -j2 stays two jobs in all.
@@ -72,17 +74,23 @@ function(flexarm_add_cross_platform name)
     list(APPEND targets flexarm)
     list(APPEND byproducts ${prefix}/flexarm/tools/flexarm${ARG_EXECUTABLE_SUFFIX})
   endif()
+  set(depends sundials_${name})
+  set(library_args)
+  if(ARG_MASTER AND name STREQUAL "win64")
+    list(APPEND depends flexarm_win64_libraries)
+    set(library_args ${flexarm_win64_library_args})
+  endif()
   ExternalProject_Add(flexarm_cross_${name}
     PREFIX ${prefix}/flexarm-stamp
     SOURCE_DIR ${PROJECT_SOURCE_DIR}
     BINARY_DIR ${prefix}/flexarm
     DOWNLOAD_COMMAND ""
-    DEPENDS sundials_${name}
+    DEPENDS ${depends}
     CMAKE_ARGS -DCMAKE_TOOLCHAIN_FILE=${toolchain}
     CMAKE_CACHE_ARGS
       -DFLEXARM_BINARIES_ONLY:BOOL=ON -DFLEXARM_BUILD_MASTER:BOOL=${ARG_MASTER}
       -DFLEXARM_WERROR:BOOL=${FLEXARM_WERROR} -DFLEXARM_BUILD_TESTS:BOOL=OFF
-      -DFLEXARM_BUILD_BENCHMARKS:BOOL=OFF -DFLEXARM_WITH_MPI:BOOL=OFF
+      -DFLEXARM_BUILD_BENCHMARKS:BOOL=OFF -DFLEXARM_WITH_MPI:BOOL=OFF -DFLEXARM_WITH_REPORT:BOOL=OFF
       -DCMAKE_BUILD_TYPE:STRING=${CMAKE_BUILD_TYPE}
       "-DCMAKE_CXX_FLAGS_RELEASE:STRING=${CMAKE_CXX_FLAGS_RELEASE}"
       "-DCMAKE_C_FLAGS_RELEASE:STRING=${CMAKE_C_FLAGS_RELEASE}"
@@ -90,6 +98,7 @@ function(flexarm_add_cross_platform name)
       -DSUNDIALS_DIR:PATH=${sundials}/lib/cmake/sundials
       -DEigen3_DIR:PATH=${Eigen3_DIR}
       -DFLEXARM_FMI2_SCHEMA_DIR:PATH=${FLEXARM_FMI2_SCHEMA_DIR}
+      ${library_args}
     BUILD_COMMAND ${flexarm_cross_make} ${targets}
     BUILD_ALWAYS ON
     INSTALL_COMMAND ""
@@ -114,6 +123,7 @@ foreach(list_file ${fmu_lists})
   endforeach()
 endforeach()
 set_property(GLOBAL PROPERTY FLEXARM_CROSS_FMU_IDS ${flexarm_cross_fmu_ids})
-flexarm_add_cross_platform(win64 TOOLCHAIN x86_64-w64-mingw32.cmake FOLDER win64 SUFFIX .dll EXECUTABLE_SUFFIX .exe MASTER OFF)
+include(${CMAKE_CURRENT_LIST_DIR}/cross/win64_master_libraries.cmake)
+flexarm_add_cross_platform(win64 TOOLCHAIN x86_64-w64-mingw32.cmake FOLDER win64 SUFFIX .dll EXECUTABLE_SUFFIX .exe MASTER ON)
 flexarm_add_cross_platform(aarch64 TOOLCHAIN aarch64-linux-gnu.cmake FOLDER aarch64-linux SUFFIX .so MASTER ON
                            EXTRA_FLAGS -U__ARM_FEATURE_FMA)

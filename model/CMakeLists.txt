@@ -11,7 +11,7 @@ add_library(flexarm_model STATIC
   modal_analysis.cpp
   damping.cpp
   flexible_arm.cpp
-  frequency_response.cpp
+  $<$<NOT:$<BOOL:${FLEXARM_BINARIES_ONLY}>>:frequency_response.cpp>
   bang_bang_torque.cpp
   stepper.cpp
   zoh_stepper.cpp
@@ -25,7 +25,9 @@ add_library(flexarm_model STATIC
   rig_adapter.cpp
   compliant_drive.cpp
   root_offset.cpp
-  rig_gap_study.cpp)
+  $<$<NOT:$<BOOL:${FLEXARM_BINARIES_ONLY}>>:rig_gap_study.cpp>)
+# The frequency responses and the rig-gap study serve the report and flexarm-model only, which the
+# cross builds (FLEXARM_BINARIES_ONLY) do not make.
 # One translation unit per group (CMake unity build): every source here instantiates the same Eigen
 # products and decompositions (GEMM kernels, LU, the symmetric eigensolver), and compiling them once
 # per group instead of once per file cut this library's compile time by a third. Two groups keep

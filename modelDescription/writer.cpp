@@ -310,13 +310,19 @@ void writeVariable(Writer& w, const ScalarVariable& v) {
 
 std::string joined(const std::vector<std::uint32_t>& indices) {
   std::string text;
-  for (const std::uint32_t i : indices) text += (text.empty() ? "" : " ") + std::to_string(i);
+  for (const std::uint32_t i : indices) {
+    if (!text.empty()) text += ' ';
+    text += std::to_string(i);
+  }
   return text;
 }
 
 std::string joined(const std::vector<DependencyKind>& kinds) {
   std::string text;
-  for (const DependencyKind k : kinds) text += (text.empty() ? "" : " ") + std::string(toString(k));
+  for (const DependencyKind k : kinds) {
+    if (!text.empty()) text += ' ';
+    text += toString(k);
+  }
   return text;
 }
 

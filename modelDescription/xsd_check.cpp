@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "common/error.hpp"
+#include "common/path_text.hpp"
 #include "modelDescription/xml_support.hpp"
 
 namespace flexarm::md {
@@ -27,7 +28,7 @@ std::unique_ptr<xmlSchema, SchemaDeleter> loadSchema(const std::filesystem::path
   if (!std::filesystem::is_regular_file(file, ec))
     throw Error(ErrorCode::Io, "cannot load the FMI 2.0 schema: " + file.string() + " does not exist");
 
-  std::unique_ptr<xmlSchemaParserCtxt, SchemaParserDeleter> parser(xmlSchemaNewParserCtxt(file.c_str()));
+  std::unique_ptr<xmlSchemaParserCtxt, SchemaParserDeleter> parser(xmlSchemaNewParserCtxt(utf8Path(file).c_str()));
   if (!parser) throw Error(ErrorCode::Io, "cannot load the FMI 2.0 schema " + file.string());
   // Per-call collection of the schema parser's messages (never libxml2's global handlers).
   xml::MessageLog log;

@@ -1,7 +1,10 @@
 # tools/: the command-line programs (the model CLI, the master) and their libraries.
 # A cross build (FLEXARM_BINARIES_ONLY) makes the master alone: the scenarios are packed and the
 # cross-check sets written by the host's programs.
-set(tool_folders importer ssp metrics master sweep report check)
+set(tool_folders importer ssp metrics master sweep check)
+if(FLEXARM_WITH_REPORT)
+  list(APPEND tool_folders report)
+endif()
 if(NOT FLEXARM_BINARIES_ONLY)
   list(APPEND tool_folders scenarios crosscheck)
 endif()
@@ -19,4 +22,12 @@ endif()
 # The master: `flexarm run`, `sweep`, `report`, `info` and `check` (tools/master/cli.hpp).
 add_executable(flexarm flexarm.cpp)
 target_compile_definitions(flexarm PRIVATE FLEXARM_VERSION="${PROJECT_VERSION}")
-target_link_libraries(flexarm PRIVATE flexarm_master flexarm_sweep flexarm_report flexarm_check flexarm_warnings)
+target_link_libraries(flexarm PRIVATE flexarm_master flexarm_sweep flexarm_check flexarm_warnings)
+if(FLEXARM_WITH_REPORT)
+  target_link_libraries(flexarm PRIVATE flexarm_report)
+  target_compile_definitions(flexarm PRIVATE FLEXARM_WITH_REPORT)
+endif()
+if(WIN32)
+  # One .exe that needs nothing but Windows' own DLLs: libstdc++, libgcc and winpthread inside.
+  target_link_options(flexarm PRIVATE -static)
+endif()

@@ -16,10 +16,13 @@
 #include <variant>
 #include <vector>
 
+#include "common/error.hpp"
 #include "tools/check/check_fmu.hpp"
 #include "tools/importer/fmu_package.hpp"
 #include "tools/master/cli.hpp"
+#if defined(FLEXARM_WITH_REPORT)
 #include "tools/report/report_command.hpp"
+#endif
 #include "tools/sweep/sweep_command.hpp"
 #include "tools/master/fmu_info.hpp"
 #include "tools/master/interrupt.hpp"
@@ -81,7 +84,7 @@ int runCommand(const RunCommand& command) {
   if (report.interrupted) {
     std::fflush(stdout);
     std::fprintf(stderr, "flexarm: interrupted at t = %.10g s; %s holds %ld rows\n",
-                 report.reachedTime, report.outputFile.c_str(), report.rows);
+                 report.reachedTime, report.outputFile.string().c_str(), report.rows);
     return kExitInterrupted;
   }
   return 0;
@@ -98,7 +101,7 @@ int packCommand(const PackCommand& command) {
   const std::filesystem::path output =
       command.output.value_or(std::filesystem::path(command.system.stem().string() + ".ssp"));
   const PackReport report = packSystem(command.system, output);
-  std::printf("wrote %s: %s and %zu file(s) under resources/\n", report.output.c_str(),
+  std::printf("wrote %s: %s and %zu file(s) under resources/\n", report.output.string().c_str(),
               report.entries.front().name.c_str(), report.entries.size() - 1);
   return 0;
 }
@@ -127,7 +130,13 @@ int main(int argc, char** argv) {
     // `report` parses its own options (tools/report/report_command.hpp): the master's command
     // line does not depend on the report built on it.
     if (!arguments.empty() && arguments.front() == "report") {
+#if defined(FLEXARM_WITH_REPORT)
       return flexarm::report::runReportCommand({arguments.begin() + 1, arguments.end()});
+#else
+      throw flexarm::Error(flexarm::ErrorCode::Unsupported,
+                           "report: not part of this build of the master (the win64 and ARM builds leave it out); "
+                           "run `flexarm report` on Linux");
+#endif
     }
     const Command command = parseCommandLine(arguments);
     if (const auto* help = std::get_if<HelpCommand>(&command)) {

@@ -57,13 +57,14 @@ packages=(cmake make g++ binutils pkg-config libeigen3-dev libsundials-dev libxm
 # The sanitizer and fuzzing build needs clang and its runtime libraries (libFuzzer, ASan, UBSan).
 [ "$mode" = sanitize ] && packages+=(clang libclang-rt-14-dev)
 # The cross builds (test mode): toolchains, the programs that run their binaries, dpkg-dev for
-# `apt-get source sundials`, and the arm64 libraries the ARM master links (Debian multiarch).
+# `apt-get source` (SUNDIALS, and libxml2 and libzip for the win64 master), the arm64 libraries the
+# ARM master links (Debian multiarch) and the mingw-w64 zlib the win64 master links.
 cross_packages=(g++-mingw-w64-x86-64-posix gcc-mingw-w64-x86-64-posix binutils-mingw-w64-x86-64
                 g++-aarch64-linux-gnu binutils-aarch64-linux-gnu wine64 qemu-user dpkg-dev
-                libxml2-dev:arm64 libzip-dev:arm64)
+                libxml2-dev:arm64 libzip-dev:arm64 libz-mingw-w64-dev)
 [ "$mode" = test ] && packages+=("${cross_packages[@]}")
 # The cross builds need arm64 packages beside the amd64 ones, and Debian's source packages (the
-# SUNDIALS source, cmake/cross/fetch_sundials_source.sh): set up once, as root.
+# SUNDIALS source, cmake/cross/fetch_debian_source.sh): set up once, as root.
 if [ "$mode" = test ] && [ "$(id -u)" -eq 0 ]; then
   sources_changed=0
   if ! dpkg --print-foreign-architectures | grep -qx arm64; then

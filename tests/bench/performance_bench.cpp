@@ -242,7 +242,7 @@ long residentKiB() {
 // Binary size, and the resident memory that loading the FMU and one initialised instance add.
 void fmuFootprint(benchmark::State& state) {
   static const char* kIds[] = {"FlexibleArm", "RigAdapter", "LqrController", "ComputedTorqueController",
-                               "BangBangTorque"};
+                               "BangBangTorque", "TwoLinkArm", "TwoLinkComputedTorque", "TwoLinkLqr"};
   const std::string id = kIds[state.range(0)];
   for (auto _ : state) {
     const long before = residentKiB();
@@ -258,6 +258,6 @@ void fmuFootprint(benchmark::State& state) {
     state.SetLabel(id);
   }
 }
-BENCHMARK(fmuFootprint)->DenseRange(0, 4)->Iterations(1);
+BENCHMARK(fmuFootprint)->DenseRange(0, 7)->Iterations(1);
 
 }  // namespace

@@ -126,7 +126,8 @@ TEST(PlatformBinaries, AFolderNoImporterLooksInIsAWarning) {
 #if defined(FLEXARM_CROSS_PLATFORMS)
 // With FLEXARM_CROSS the project's FMUs carry every platform, each of its own machine.
 TEST(PlatformBinaries, EveryProjectFmuCarriesWin64AndArmBinariesOfTheirMachines) {
-  for (const char* id : {"FlexibleArm", "RigAdapter", "LqrController", "ComputedTorqueController", "BangBangTorque"}) {
+  for (const char* id : {"FlexibleArm", "RigAdapter", "LqrController", "ComputedTorqueController", "BangBangTorque",
+                         "TwoLinkArm", "TwoLinkComputedTorque", "TwoLinkLqr"}) {
     CheckOptions options;
     const CheckReport report = checkFmu(projectFmu(id), options);
     EXPECT_EQ(errorRules(report), Rules{}) << shown(report);

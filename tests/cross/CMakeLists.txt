@@ -1,8 +1,9 @@
 # tests/cross/: the cross-built binaries (FLEXARM_CROSS, cmake/flexarm_cross.cmake, docs/platforms.md):
 #   cross_exports_<platform>_<id>  each binary exports the FMI 2.0 co-simulation functions only and
 #                                  needs no shared library but the system's (check_exports.sh)
-#   cross_results_test             the cross-built ARM master under qemu-user reproduces the
-#                                  linux64 results of the shipped scenarios to 1e-12
+#   cross_results_test             the cross-built masters, win64 under Wine and ARM under
+#                                  qemu-user, reproduce the linux64 results of the shipped
+#                                  scenarios with their own platform's binaries
 #   fmu_binaries_test              every win64 (Wine) and ARM (qemu-user) binary, driven alone by
 #                                  drive/fmu_drive.c, gives the linux64 binary's outputs to 1e-12
 if(NOT FLEXARM_CROSS)
@@ -32,8 +33,10 @@ target_compile_definitions(cross_results_test PRIVATE
   "FLEXARM_SCENARIO_DIR=\"${FLEXARM_SCENARIO_DIR}\""
   "FLEXARM_CROSS_TEST_DIR=\"${CMAKE_CURRENT_BINARY_DIR}/runs\""
   "FLEXARM_QEMU_AARCH64=\"${FLEXARM_QEMU_AARCH64}\""
-  "FLEXARM_CROSS_AARCH64_MASTER=\"${cross_dir}/aarch64/flexarm/tools/flexarm\"")
-add_dependencies(cross_results_test flexarm flexarm_cross_aarch64 flexarm_scenario_packages)
+  "FLEXARM_CROSS_AARCH64_MASTER=\"${cross_dir}/aarch64/flexarm/tools/flexarm\""
+  "FLEXARM_WINE64=\"${FLEXARM_WINE64}\""
+  "FLEXARM_CROSS_WIN64_MASTER=\"${cross_dir}/win64/flexarm/tools/flexarm.exe\"")
+add_dependencies(cross_results_test flexarm flexarm_cross_aarch64 flexarm_cross_win64 flexarm_scenario_packages)
 foreach(id ${fmu_ids})
   add_dependencies(cross_results_test ${id}_fmu)
 endforeach()
@@ -43,6 +46,7 @@ target_compile_definitions(fmu_binaries_test PRIVATE
   "FLEXARM_HOST_DRIVE=\"$<TARGET_FILE:flexarm_fmu_drive>\""
   "FLEXARM_FMU_STAGING_DIR=\"${FLEXARM_FMU_STAGING_DIR}\""
   "FLEXARM_CROSS_TEST_DIR=\"${CMAKE_CURRENT_BINARY_DIR}/drives\""
+  "FLEXARM_FMU_IDS=\"$<JOIN:${fmu_ids},$<COMMA>>\""
   "FLEXARM_QEMU_AARCH64=\"${FLEXARM_QEMU_AARCH64}\"" "FLEXARM_WINE64=\"${FLEXARM_WINE64}\""
   "FLEXARM_AARCH64_DRIVE=\"${cross_dir}/aarch64/flexarm/tests/cross/drive/flexarm_fmu_drive\""
   "FLEXARM_WIN64_DRIVE=\"${cross_dir}/win64/flexarm/tests/cross/drive/flexarm_fmu_drive.exe\"")

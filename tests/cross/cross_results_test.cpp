@@ -1,9 +1,9 @@
 // The cross-built master runs the shipped scenarios with its own platform's FMU binaries (the
-// same .fmu files as linux64: binaries/aarch64-linux under qemu-user; a win64 master would run
-// binaries/win64 under Wine, docs/platforms.md says why there is none) and every recorded signal
-// equals the linux64 master's run with the linux64 binaries (max |a - b| / max |b| per column, to
-// the tolerance below). The counts of bit-identical samples are printed:
-// docs/platforms.md reports them.
+// same .fmu files as linux64: binaries/aarch64-linux under qemu-user, binaries/win64 under Wine)
+// and every recorded signal equals the linux64 master's run with the linux64 binaries
+// (max |a - b| / max |b| per column, to the tolerance below). The counts of bit-identical samples are printed:
+// docs/platforms.md reports them. The win64 master also runs a study (worker threads) and checks
+// an FMU (in its own process: Windows has no fork), as a Windows user would.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -32,14 +32,12 @@ std::vector<std::pair<std::string, std::string>> wineEnvironment() {
   environment.emplace_back("WINEPREFIX", prefix);
   return environment;
 }
-// win64 (x86-64 without FMA, like linux64): 1e-12, the bound; the results are in fact
-// bit-identical. aarch64-linux: 1e-10. Every product and sum rounds as on x86-64
-// (-ffp-contract=off, -U__ARM_FEATURE_FMA) except inside Eigen's NEON matrix-product kernel
-// (Eigen/src/Core/arch/NEON/GeneralBlockPanelKernel.h: gebp_traits<double, ...>::madd calls
-// vfmaq_laneq_f64 whatever the flags), so the matrices the FMUs build at initialisation (modal
-// analysis, the exact discretisation, the LQR design) differ in their last bits and the outputs by
-// up to 1.3e-11 relative (docs/platforms.md).
-double toleranceFor(const std::string& platform) { return platform == "aarch64-linux" ? 1e-10 : 1e-12; }
+// win64 is x86-64 without FMA, like linux64: 1e-12, the bound; the results are in fact
+// bit-identical. ARM: 1e-9 (measured up to 5.8e-11): Eigen's NEON kernels order a product's
+// operations differently from the SSE2 ones (with vectorisation off on both, the platforms agree bit
+// for bit), so the matrices the FMUs build at initialisation differ in their last bits
+// (docs/platforms.md).
+double toleranceFor(const std::string& platform) { return platform == "aarch64-linux" ? 1e-9 : 1e-12; }
 
 struct Table {
   std::vector<std::string> columns;
@@ -72,29 +70,43 @@ fs::path scratchFolder(const std::string& name) {
   return folder;
 }
 
-// `launcher... master run <scenario>.ssd -o <folder>/result.csv --quiet`; the CSV's path.
-fs::path run(std::vector<std::string> command, const std::string& scenario, const fs::path& folder) {
-  const fs::path csv = folder / "result.csv";
+std::string scenarioFile(const std::string& scenario) {
   std::string ssd = FLEXARM_SCENARIO_DIR;
   ssd += "/";
   ssd += scenario;
   ssd += ".ssd";
-  command.push_back("run");
-  command.push_back(ssd);
-  command.push_back("-o");
-  command.push_back(csv.string());
-  command.push_back("--quiet");
+  return ssd;
+}
+
+// `launcher... master <arguments...>` in `folder`.
+flexarm::testing::ProcessResult runMaster(std::vector<std::string> command, const std::vector<std::string>& arguments,
+                                          const fs::path& folder) {
+  command.insert(command.end(), arguments.begin(), arguments.end());
   flexarm::testing::ChildOptions options;
   options.environment = wineEnvironment();
   flexarm::testing::ChildProcess child(command, folder, options);
-  const flexarm::testing::ProcessResult result = child.wait();
+  return child.wait();
+}
+
+// `launcher... master run <scenario>.ssd -o <folder>/result.csv --quiet`; the CSV's path.
+fs::path run(const std::vector<std::string>& command, const std::string& scenario, const fs::path& folder) {
+  const fs::path csv = folder / "result.csv";
+  const flexarm::testing::ProcessResult result =
+      runMaster(command, {"run", scenarioFile(scenario), "-o", csv.string(), "--quiet"}, folder);
   EXPECT_EQ(result.exitStatus, 0) << command[0] << " failed:\n" << result.standardError;
   return csv;
 }
 
+std::string fileText(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
 void expectSameResult(const std::string& platform, const std::vector<std::string>& command,
                       const std::string& scenario) {
-  const Table host = readCsv(run({FLEXARM_HOST_MASTER}, scenario, scratchFolder(scenario + "-linux64")));
+  const Table host = readCsv(run({FLEXARM_HOST_MASTER}, scenario, scratchFolder(scenario + "-linux64-beside-" + platform)));
   const Table cross = readCsv(run(command, scenario, scratchFolder(scenario + "-" + platform)));
   ASSERT_EQ(cross.columns, host.columns);
   std::size_t samples = 0, identical = 0;
@@ -124,6 +136,15 @@ TEST(CrossResults, TheArmMasterWithArmBinariesReproducesTheOpenLoopBangBangRun) 
 TEST(CrossResults, TheArmMasterWithArmBinariesReproducesTheLqrRun) {
   expectSameResult("aarch64-linux", {FLEXARM_QEMU_AARCH64, FLEXARM_CROSS_AARCH64_MASTER}, "lqr_30deg");
 }
+
+// The checker on ARM: its child processes run binaries/aarch64-linux under qemu-user.
+TEST(CrossResults, TheArmCheckerPassesTheBangBangFmuWithItsArmBinary) {
+  const fs::path folder = scratchFolder("check-aarch64");
+  const flexarm::testing::ProcessResult result = runMaster(
+      {FLEXARM_QEMU_AARCH64, FLEXARM_CROSS_AARCH64_MASTER}, {"check", FLEXARM_FMU_OUTPUT_DIR "/BangBangTorque.fmu"}, folder);
+  EXPECT_EQ(result.exitStatus, 0) << result.standardOutput << result.standardError;
+  EXPECT_NE(result.standardOutput.find("passed: 0 errors, 0 warnings"), std::string::npos) << result.standardOutput;
+}
 #endif
 
 #if defined(FLEXARM_CROSS_WIN64_MASTER)
@@ -133,6 +154,47 @@ TEST(CrossResults, TheWindowsMasterWithWindowsBinariesReproducesTheOpenLoopBangB
 
 TEST(CrossResults, TheWindowsMasterWithWindowsBinariesReproducesTheLqrRun) {
   expectSameResult("win64", {FLEXARM_WINE64, FLEXARM_CROSS_WIN64_MASTER}, "lqr_30deg");
+}
+
+// A study over the payload with two worker threads: the same bytes as linux64's study file (the
+// metrics are printed with 17 digits, so equal bytes are equal numbers).
+TEST(CrossResults, TheWindowsMasterRunsAStudyInWorkerThreadsToTheSameBytesAsLinux64) {
+  const std::vector<std::string> study = {"sweep", scenarioFile("lqr_30deg"), "--vary",
+                                          "plant.payloadMass=0,0.02,0.06", "-j2", "--quiet", "-o"};
+  const fs::path folder = scratchFolder("study");
+  std::vector<std::string> host = study, windows = study;
+  host.push_back((folder / "linux64.csv").string());
+  windows.push_back((folder / "win64.csv").string());
+  ASSERT_EQ(runMaster({FLEXARM_HOST_MASTER}, host, folder).exitStatus, 0);
+  const flexarm::testing::ProcessResult result = runMaster({FLEXARM_WINE64, FLEXARM_CROSS_WIN64_MASTER}, windows, folder);
+  ASSERT_EQ(result.exitStatus, 0) << result.standardError;
+  const std::string expected = fileText(folder / "linux64.csv");
+  EXPECT_NE(expected.find("\n2,0.06,"), std::string::npos) << expected;
+  EXPECT_EQ(fileText(folder / "win64.csv"), expected);
+}
+
+// Worker processes need POSIX processes: the win64 master refuses them with one line that says so.
+TEST(CrossResults, TheWindowsMasterRefusesWorkerProcessesWithOneLineThatSaysWhy) {
+  const fs::path folder = scratchFolder("isolate");
+  const flexarm::testing::ProcessResult result = runMaster(
+      {FLEXARM_WINE64, FLEXARM_CROSS_WIN64_MASTER},
+      {"sweep", scenarioFile("lqr_30deg"), "--vary", "plant.payloadMass=0,0.02", "--isolate", "--quiet", "-o",
+       (folder / "study.csv").string()},
+      folder);
+  EXPECT_NE(result.exitStatus, 0);
+  EXPECT_NE(result.standardError.find("--isolate"), std::string::npos) << result.standardError;
+  EXPECT_NE(result.standardError.find("win64"), std::string::npos) << result.standardError;
+  EXPECT_EQ(std::count(result.standardError.begin(), result.standardError.end(), '\n'), 1) << result.standardError;
+}
+
+// The checker on Windows loads binaries/win64 (in its own process) and passes the project's FMU.
+TEST(CrossResults, TheWindowsCheckerPassesThePlantFmuWithItsWin64Binary) {
+  const fs::path folder = scratchFolder("check-win64");
+  const flexarm::testing::ProcessResult result = runMaster(
+      {FLEXARM_WINE64, FLEXARM_CROSS_WIN64_MASTER}, {"check", FLEXARM_FMU_OUTPUT_DIR "/FlexibleArm.fmu"}, folder);
+  EXPECT_EQ(result.exitStatus, 0) << result.standardOutput << result.standardError;
+  EXPECT_NE(result.standardOutput.find("passed: 0 errors, 0 warnings"), std::string::npos) << result.standardOutput;
+  EXPECT_NE(result.standardOutput.find("win64"), std::string::npos) << result.standardOutput;
 }
 #endif
 

@@ -3,10 +3,9 @@
 // every Real input at 0.1 and takes 1000 steps of 1 ms, and the recorded Real outputs equal those
 // of the linux64 binary driven the same way (max |a - b| / max |b| per output, to the tolerance
 // below).
-//   win64: the .dll with fmu_drive.exe under Wine (the master is not built for win64:
-//          docs/platforms.md says why)
-//   aarch64-linux: the .so with the ARM fmu_drive under qemu-user (the ARM master's runs are
-//          cross_results_test)
+//   win64: the .dll with fmu_drive.exe under Wine
+//   aarch64-linux: the .so with the ARM fmu_drive under qemu-user
+// (the cross-built masters' runs of whole systems are cross_results_test)
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -36,15 +35,24 @@ std::vector<std::pair<std::string, std::string>> wineEnvironment() {
   return environment;
 }
 namespace md = flexarm::md;
-// win64 (x86-64 without FMA, like linux64): 1e-12, the bound; the results are in fact
-// bit-identical. aarch64-linux: 1e-10. Every product and sum rounds as on x86-64
-// (-ffp-contract=off, -U__ARM_FEATURE_FMA) except inside Eigen's NEON matrix-product kernel
-// (Eigen/src/Core/arch/NEON/GeneralBlockPanelKernel.h: gebp_traits<double, ...>::madd calls
-// vfmaq_laneq_f64 whatever the flags), so the matrices the FMUs build at initialisation (modal
-// analysis, the exact discretisation, the LQR design) differ in their last bits and the outputs by
-// up to 1.3e-11 relative (docs/platforms.md).
-double toleranceFor(const std::string& platform) { return platform == "aarch64-linux" ? 1e-10 : 1e-12; }
-const char* const kFmus[] = {"FlexibleArm", "RigAdapter", "LqrController", "ComputedTorqueController", "BangBangTorque"};
+// win64 is x86-64 without FMA, like linux64: 1e-12, the results are bit-identical, except where an
+// FMU calls the math library every step: the two-link plant's sin and cos are mingw-w64's on
+// Windows, not glibc's, and differ in the last bit (7.2e-10 relative after 1000 steps). ARM: Eigen's
+// NEON kernels order a product's operations differently from the SSE2 ones (with vectorisation off
+// on both, the platforms agree bit for bit), so the matrices built at initialisation differ in
+// their last bits: 1e-9 (measured up to 1.3e-11 alone, 5.8e-11 in a scenario). docs/platforms.md has the measurements.
+double toleranceFor(const std::string& platform, const std::string& id) {
+  if (platform == "aarch64-linux") return 1e-9;
+  return id == "TwoLinkArm" ? 1e-8 : 1e-12;
+}
+
+// Every FMU the project builds (FLEXARM_FMU_IDS: "FlexibleArm,RigAdapter,...").
+std::vector<std::string> projectFmus() {
+  std::vector<std::string> ids;
+  std::stringstream list(FLEXARM_FMU_IDS);
+  for (std::string id; std::getline(list, id, ',');) ids.push_back(id);
+  return ids;
+}
 
 struct Drive {
   std::string guid;
@@ -95,10 +103,13 @@ std::string drive(std::vector<std::string> command, const std::string& binary, c
 }
 
 void expectSameOutputs(const std::string& platform, const std::vector<std::string>& launcher, const std::string& suffix) {
-  for (const std::string id : kFmus) {
+  const std::vector<std::string> ids = projectFmus();
+  ASSERT_GE(ids.size(), 8U);
+  for (const std::string& id : ids) {
     const Drive d = driveOf(id);
     const fs::path staged = fs::path(FLEXARM_FMU_STAGING_DIR) / id / "binaries";
-    const auto host = columns(drive({FLEXARM_HOST_DRIVE}, (staged / "linux64" / (id + ".so")).string(), d, id + "-linux64"));
+    const auto host = columns(drive({FLEXARM_HOST_DRIVE}, (staged / "linux64" / (id + ".so")).string(), d,
+                                   id + "-linux64-beside-" + platform));  // the platforms' tests run side by side
     const auto cross = columns(drive(launcher, (staged / platform / (id + suffix)).string(), d, id + "-" + platform));
     ASSERT_EQ(cross.size(), host.size()) << id;
     std::size_t identical = 0, samples = 0;
@@ -112,7 +123,7 @@ void expectSameOutputs(const std::string& platform, const std::vector<std::strin
       const double difference = allZero ? (cross[c] == host[c] ? 0.0 : 1.0)
                                         : flexarm::testing::maxRelativeDifference(cross[c], host[c]);
       worst = std::max(worst, difference);
-      EXPECT_LE(difference, toleranceFor(platform)) << platform << " " << id << " output column " << c;
+      EXPECT_LE(difference, toleranceFor(platform, id)) << platform << " " << id << " output column " << c;
     }
     std::cout << platform << " " << id << ": " << identical << " of " << samples
               << " output samples bit-identical to linux64, largest relative difference " << worst << "\n";

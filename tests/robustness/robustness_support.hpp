@@ -20,6 +20,8 @@
 
 namespace flexarm::robustness {
 
+// TwoLinkArm is not among them: its initialisation (the link modes with their tip loads) makes the
+// 10,000 life cycles of the memory test take 75 s on 2 cores, more than the rest together.
 inline const std::vector<std::string>& projectFmuIds() {
   static const std::vector<std::string> ids{"FlexibleArm", "BangBangTorque", "RigAdapter", "LqrController",
                                             "ComputedTorqueController", "TwoLinkComputedTorque", "TwoLinkLqr"};

@@ -6,6 +6,7 @@
 #include "tools/importer/archive_entry_name.hpp"
 #include "tools/importer/fmu_package.hpp"
 #include "tools/importer/zip_handles.hpp"
+#include "common/path_text.hpp"
 
 namespace flexarm::check {
 namespace {
@@ -87,7 +88,7 @@ std::vector<Finding> checkBinariesPresent(const md::ModelDescription& d,
 std::string readArchiveEntry(const std::filesystem::path& archive, const std::string& name, std::uint64_t maxBytes) {
   const std::string label = "archive '" + archive.string() + "'";
   int code = 0;
-  importer::zip::Archive zip(zip_open(archive.c_str(), ZIP_RDONLY, &code));
+  importer::zip::Archive zip(zip_open(utf8Path(archive).c_str(), ZIP_RDONLY, &code));
   if (!zip) {
     importer::zip::ErrorRecord error(code);
     throw Error(ErrorCode::Parse, label + ": " + error.message());

@@ -1,9 +1,11 @@
 #include "tools/check/isolation.hpp"
 
+#if !defined(_WIN32)
 #include <poll.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#endif
 
 #include <cerrno>
 #include <cstdio>
@@ -77,14 +79,21 @@ void parseLine(const std::string& line, ChildOutcome& outcome) {
   }
 }
 
+#if !defined(_WIN32)
 std::string describeSignal(int number) {
   const char* name = strsignal(number);
   return "signal " + std::to_string(number) + (name != nullptr ? std::string(" (") + name + ")" : std::string());
 }
+#endif
 
 }  // namespace
 
 void ChildChannel::writeLine(const std::string& line) {
+  if (direct_ != nullptr) {
+    parseLine(line, *direct_);
+    return;
+  }
+#if !defined(_WIN32)
   const std::string text = line + "\n";
   std::size_t written = 0;
   while (written < text.size()) {
@@ -93,6 +102,7 @@ void ChildChannel::writeLine(const std::string& line) {
     if (n <= 0) return;
     written += static_cast<std::size_t>(n);
   }
+#endif
 }
 
 void ChildChannel::finding(const Finding& f) {
@@ -114,6 +124,30 @@ void ChildChannel::progress(const std::string& where) { writeLine("P\t" + escape
 
 void ChildChannel::finish() { writeLine("E"); }
 
+namespace {
+
+// The body, with whatever it throws reported as a finding, and the end mark.
+void runBody(const std::function<void(ChildChannel&)>& body, ChildChannel& channel) {
+  try {
+    body(channel);
+  } catch (const std::exception& e) {
+    channel.finding(errorFinding("checker-internal", "2.1", "", std::string("the checker failed: ") + e.what()));
+  } catch (...) {
+    channel.finding(errorFinding("checker-internal", "2.1", "", "the checker failed"));
+  }
+  channel.finish();
+}
+
+}  // namespace
+
+#if defined(_WIN32)
+ChildOutcome runInChild(const std::function<void(ChildChannel&)>& body, std::chrono::milliseconds) {
+  ChildOutcome outcome;
+  ChildChannel channel(outcome);
+  runBody(body, channel);
+  return outcome;
+}
+#else
 ChildOutcome runInChild(const std::function<void(ChildChannel&)>& body, std::chrono::milliseconds timeout) {
   std::fflush(nullptr);  // nothing buffered may be written twice
   int fds[2];
@@ -129,14 +163,7 @@ ChildOutcome runInChild(const std::function<void(ChildChannel&)>& body, std::chr
     ::signal(SIGPIPE, SIG_IGN);
     ::dup2(STDERR_FILENO, STDOUT_FILENO);
     ChildChannel channel(fds[1]);
-    try {
-      body(channel);
-    } catch (const std::exception& e) {
-      channel.finding(errorFinding("checker-internal", "2.1", "", std::string("the checker failed: ") + e.what()));
-    } catch (...) {
-      channel.finding(errorFinding("checker-internal", "2.1", "", "the checker failed"));
-    }
-    channel.finish();
+    runBody(body, channel);
     std::fflush(nullptr);
     ::_exit(0);
   }
@@ -184,5 +211,6 @@ ChildOutcome runInChild(const std::function<void(ChildChannel&)>& body, std::chr
   }
   return outcome;
 }
+#endif
 
 }  // namespace flexarm::check

@@ -16,10 +16,14 @@
 
 namespace flexarm::check {
 
+struct ChildOutcome;
+
 // The child's side of the pipe. Writing never throws (a broken pipe only loses the message).
 class ChildChannel {
  public:
   explicit ChildChannel(int fd) : fd_(fd) {}
+  // Without a child (Windows): each message goes straight into `outcome`.
+  explicit ChildChannel(ChildOutcome& outcome) : direct_(&outcome) {}
   void finding(const Finding& finding);
   void row(std::span<const double> values);  // one recorded row, time first
   // Where the child is, so that a crash can be placed ("fmi2DoStep at t = 0.25").
@@ -28,7 +32,8 @@ class ChildChannel {
 
  private:
   void writeLine(const std::string& line);
-  int fd_;
+  int fd_ = -1;
+  ChildOutcome* direct_ = nullptr;
 };
 
 struct ChildOutcome {
@@ -41,6 +46,8 @@ struct ChildOutcome {
 
 // Forks; the child runs body(channel) and exits. A body that throws is reported as an error
 // finding "checker-internal". Throws flexarm::Error(Io) when the child cannot be started.
+// Windows has no fork: there the body runs in this process and thread, so an FMU that crashes or
+// hangs ends or stops the checker, and `timeout` is not enforced (docs/platforms.md).
 ChildOutcome runInChild(const std::function<void(ChildChannel&)>& body, std::chrono::milliseconds timeout);
 
 }  // namespace flexarm::check

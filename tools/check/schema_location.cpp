@@ -3,6 +3,7 @@
 #include <cstdlib>
 
 #include "common/error.hpp"
+#include "tools/importer/program_path.hpp"
 
 #ifndef FLEXARM_CHECK_DEFAULT_SCHEMA_DIR
 #define FLEXARM_CHECK_DEFAULT_SCHEMA_DIR ""
@@ -37,9 +38,7 @@ SchemaSearch processSchemaSearch(const std::optional<fs::path>& option) {
   if (const char* value = std::getenv(kSchemaEnvironmentVariable); value != nullptr && *value != '\0')
     search.environment = value;
   search.buildFolder = FLEXARM_CHECK_DEFAULT_SCHEMA_DIR;
-  std::error_code failed;
-  const fs::path executable = fs::read_symlink("/proc/self/exe", failed);
-  search.installedFolders = installedSchemaFolders(failed ? fs::path() : executable);
+  search.installedFolders = installedSchemaFolders(importer::runningProgramPath().value_or(fs::path()));
   return search;
 }
 

@@ -39,7 +39,7 @@ struct SchemaLocation {
 std::vector<std::filesystem::path> installedSchemaFolders(const std::filesystem::path& executable);
 
 // The search of this process: the given --schema, the environment, the build's folder and the
-// installed folders of the running program (/proc/self/exe).
+// installed folders of the running program (importer::runningProgramPath).
 SchemaSearch processSchemaSearch(const std::optional<std::filesystem::path>& option);
 
 // Throws flexarm::Error(InvalidArgument), naming the folder, when --schema holds no

@@ -2,6 +2,7 @@
 # and the C ABI, never by linking the slaves, so it runs any FMU: unzip, parse the description, dlopen, call.
 add_library(flexarm_importer STATIC
   temporary_folder.cpp
+  program_path.cpp
   archive_entry_name.cpp
   archive.cpp
   shared_library.cpp

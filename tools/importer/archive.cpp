@@ -2,7 +2,11 @@
 
 #include <fcntl.h>
 #include <sys/stat.h>
+#if defined(_WIN32)
+#include <io.h>
+#else
 #include <unistd.h>
+#endif
 
 #include <algorithm>
 #include <array>
@@ -13,7 +17,9 @@
 #include <utility>
 
 #include "common/error.hpp"
+#include "common/path_text.hpp"
 #include "tools/importer/archive_entry_name.hpp"
+#include "tools/importer/unix_file_mode.hpp"
 #include "tools/importer/zip_handles.hpp"
 
 namespace flexarm::importer {
@@ -50,7 +56,7 @@ zip::Archive openArchive(const std::filesystem::path& path) {
     fail(ErrorCode::Io, path, "is not a regular file");
   }
   int code = ZIP_ER_OK;
-  zip::Archive archive(zip_open(path.c_str(), ZIP_RDONLY, &code));
+  zip::Archive archive(zip_open(utf8Path(path).c_str(), ZIP_RDONLY, &code));
   if (archive) {
     return archive;
   }
@@ -95,14 +101,14 @@ ArchiveEntryKind entryKind(zip_t* archive, zip_uint64_t index, const std::string
   if (zip_file_get_external_attributes(archive, index, 0, &opsys, &attributes) == 0 &&
       opsys == ZIP_OPSYS_UNIX) {
     // Unix zip tools store st_mode in the upper 16 bits of the external attributes.
-    const auto mode = static_cast<mode_t>(attributes >> 16);
-    if (S_ISLNK(mode)) {
+    const std::uint32_t type = (attributes >> 16) & unix_mode::kTypeMask;
+    if (type == unix_mode::kSymbolicLink) {
       return ArchiveEntryKind::SymbolicLink;
     }
-    if (S_ISDIR(mode)) {
+    if (type == unix_mode::kDirectory) {
       return ArchiveEntryKind::Directory;
     }
-    if ((mode & S_IFMT) != 0 && !S_ISREG(mode)) {
+    if (type != 0 && type != unix_mode::kRegularFile) {
       return ArchiveEntryKind::Special;
     }
   }
@@ -114,7 +120,7 @@ bool hasExecutableBit(zip_t* archive, zip_uint64_t index) {
   zip_uint8_t opsys = 0;
   zip_uint32_t attributes = 0;
   return zip_file_get_external_attributes(archive, index, 0, &opsys, &attributes) == 0 &&
-         opsys == ZIP_OPSYS_UNIX && ((attributes >> 16) & 0111U) != 0;
+         opsys == ZIP_OPSYS_UNIX && ((attributes >> 16) & unix_mode::kAnyExecute) != 0;
 }
 
 ArchiveEntry describeEntry(zip_t* archive, zip_uint64_t index, const std::filesystem::path& path) {
@@ -176,13 +182,35 @@ bool isWithin(const std::filesystem::path& inner, const std::filesystem::path& o
          outer.end();
 }
 
-// An owned POSIX file descriptor.
+#if defined(_WIN32)
+// _O_EXCL: never overwrite. Windows creates no links while unpacking (link entries are refused),
+// so there is nothing to follow; the executable bit has no meaning there.
+int createNewFile(const std::filesystem::path& target, bool) {
+  return ::_wopen(target.c_str(), _O_WRONLY | _O_CREAT | _O_EXCL | _O_BINARY | _O_NOINHERIT,
+                  _S_IREAD | _S_IWRITE);
+}
+int closeFile(int fd) { return ::_close(fd); }
+long long writeSome(int fd, const char* data, std::size_t size) {
+  return ::_write(fd, data, static_cast<unsigned>(std::min<std::size_t>(size, 1U << 30)));
+}
+#else
+// O_EXCL: never overwrite (a duplicated entry is an error, not a silent replacement);
+// O_NOFOLLOW: never write through a link.
+int createNewFile(const std::filesystem::path& target, bool executable) {
+  return ::open(target.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC,
+                executable ? 0700 : 0600);
+}
+int closeFile(int fd) { return ::close(fd); }
+long long writeSome(int fd, const char* data, std::size_t size) { return ::write(fd, data, size); }
+#endif
+
+// An owned file descriptor.
 class FileDescriptor {
  public:
   explicit FileDescriptor(int fd) noexcept : fd_(fd) {}
   ~FileDescriptor() {
     if (fd_ >= 0) {
-      ::close(fd_);
+      closeFile(fd_);
     }
   }
   FileDescriptor(const FileDescriptor&) = delete;
@@ -190,7 +218,7 @@ class FileDescriptor {
 
   int get() const noexcept { return fd_; }
   // Closes now and reports the result: on some file systems a write error only shows up here.
-  int close() noexcept { return ::close(std::exchange(fd_, -1)); }
+  int close() noexcept { return closeFile(std::exchange(fd_, -1)); }
 
  private:
   int fd_;
@@ -199,7 +227,7 @@ class FileDescriptor {
 void writeAll(int fd, const char* data, std::size_t size, const std::filesystem::path& path,
               const std::string& entry) {
   while (size > 0) {
-    const ssize_t written = ::write(fd, data, size);
+    const long long written = writeSome(fd, data, size);
     if (written < 0) {
       if (errno == EINTR) {
         continue;
@@ -248,11 +276,7 @@ class Extractor {
 
   void writeFile(zip_uint64_t index, const ArchiveEntry& entry,
                  const std::filesystem::path& target) {
-    // O_EXCL: never overwrite (a duplicated entry is an error, not a silent replacement);
-    // O_NOFOLLOW: never write through a link.
-    const mode_t mode = hasExecutableBit(archive_, index) ? 0700 : 0600;
-    FileDescriptor file(
-        ::open(target.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, mode));
+    FileDescriptor file(createNewFile(target, hasExecutableBit(archive_, index)));
     if (file.get() < 0) {
       const int code = errno;
       failEntry(ErrorCode::Io, archivePath_, entry.name,

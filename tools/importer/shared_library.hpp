@@ -1,8 +1,9 @@
 #pragma once
-// An owned handle to a dlopen'ed shared library. The FMU binary is opened with RTLD_NOW (every
-// undefined symbol is resolved now, so a binary needing a library the machine lacks fails here
-// with a clear message, not in the middle of a run) and RTLD_LOCAL (its symbols do not become
-// visible to other FMUs loaded into the same process).
+// An owned handle to a loaded shared library. On POSIX the FMU binary is opened with dlopen
+// RTLD_NOW (every undefined symbol is resolved now, so a binary needing a library the machine
+// lacks fails here with a clear message, not in the middle of a run) and RTLD_LOCAL (its symbols
+// do not become visible to other FMUs loaded into the same process); Windows' LoadLibraryExW does
+// both by itself.
 #include <filesystem>
 #include <string>
 
@@ -10,7 +11,7 @@ namespace flexarm::importer {
 
 class SharedLibrary {
  public:
-  // Throws flexarm::Error(Io) with the path and dlerror()'s message when dlopen fails.
+  // Throws flexarm::Error(Io) with the path and the loader's message when loading fails.
   explicit SharedLibrary(const std::filesystem::path& path);
   ~SharedLibrary();
 
@@ -22,7 +23,7 @@ class SharedLibrary {
   // The address of `name`, or nullptr when the library does not define it.
   void* findSymbol(const std::string& name) const;
   // The address of `name`; throws flexarm::Error(Unsupported) naming the symbol and the library
-  // with dlerror()'s message when it is missing.
+  // with the loader's message when it is missing.
   void* requireSymbol(const std::string& name) const;
 
   const std::filesystem::path& path() const noexcept { return path_; }

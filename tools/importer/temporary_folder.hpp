@@ -1,6 +1,7 @@
 #pragma once
 // A private temporary folder that exists exactly as long as its owner: created with mkdtemp (so
-// mode 0700 and a name nobody else can have chosen) and removed recursively on destruction, also
+// mode 0700 and a name nobody else can have chosen; on Windows a random name in the user's
+// temporary folder, created only if new) and removed recursively on destruction, also
 // while an exception unwinds the stack. The importer unpacks every FMU into one of these.
 #include <filesystem>
 #include <string>
@@ -14,8 +15,8 @@ std::string withoutFolderPrefix(std::string message, const std::filesystem::path
 
 class TemporaryFolder {
  public:
-  // Creates "<base>/<prefix>XXXXXX", where base is $TMPDIR when it names a folder, else /tmp.
-  // Throws flexarm::Error(Io) naming the template when mkdtemp fails.
+  // Creates "<base>/<prefix>XXXXXX", where base is $TMPDIR when it names a folder, else /tmp
+  // (Windows: GetTempPathW). Throws flexarm::Error(Io) naming the template when that fails.
   explicit TemporaryFolder(std::string_view prefix = "flexarm-");
   ~TemporaryFolder();
 

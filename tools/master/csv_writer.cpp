@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "common/error.hpp"
+#include "common/path_text.hpp"
 
 namespace flexarm::master {
 
@@ -22,7 +23,7 @@ std::string csvField(const std::string& text) {
 CsvWriter::CsvWriter(std::filesystem::path file, const std::vector<std::string>& columns,
                      std::chrono::milliseconds flushInterval)
     : file_(std::move(file)), columns_(columns.size()), flushInterval_(flushInterval) {
-  stream_.reset(std::fopen(file_.c_str(), "w"));
+  stream_.reset(openFile(file_, "wb"));
   if (!stream_) {
     throw Error(ErrorCode::Io, "cannot write the output file '" + file_.string() +
                                    "': " + std::strerror(errno));

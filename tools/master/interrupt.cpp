@@ -8,10 +8,27 @@ std::atomic<bool> interruptRequested{false};
 static_assert(std::atomic<bool>::is_always_lock_free,
               "a signal handler may only touch lock-free atomics");
 
+#if defined(_WIN32)
+// The C runtime resets the handler to SIG_DFL before calling it (on a thread of its own, for
+// Ctrl-C), so it installs itself again for a second Ctrl-C.
+void onInterrupt(int) {
+  interruptRequested.store(true);
+  std::signal(SIGINT, &onInterrupt);
+}
+#else
 void onInterrupt(int) { interruptRequested.store(true); }
+#endif
 
 }  // namespace
 
+#if defined(_WIN32)
+InterruptGuard::InterruptGuard() {
+  interruptRequested.store(false);
+  previous_ = std::signal(SIGINT, &onInterrupt);
+}
+
+InterruptGuard::~InterruptGuard() { std::signal(SIGINT, previous_ == SIG_ERR ? SIG_DFL : previous_); }
+#else
 InterruptGuard::InterruptGuard() {
   interruptRequested.store(false);
   struct sigaction action{};
@@ -22,6 +39,7 @@ InterruptGuard::InterruptGuard() {
 }
 
 InterruptGuard::~InterruptGuard() { sigaction(SIGINT, &previous_, nullptr); }
+#endif
 
 const std::atomic<bool>& InterruptGuard::flag() noexcept { return interruptRequested; }
 

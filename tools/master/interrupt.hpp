@@ -22,7 +22,11 @@ class InterruptGuard {
   static const std::atomic<bool>& flag() noexcept;
 
  private:
+#if defined(_WIN32)
+  void (*previous_)(int) = nullptr;  // Windows has no sigaction; signal() maps Ctrl-C to SIGINT
+#else
   struct sigaction previous_{};
+#endif
 };
 
 }  // namespace flexarm::master

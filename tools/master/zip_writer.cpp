@@ -1,10 +1,11 @@
 #include "tools/master/zip_writer.hpp"
 
-#include <sys/stat.h>
 #include <zip.h>
 
 #include "common/error.hpp"
+#include "common/path_text.hpp"
 #include "tools/importer/zip_handles.hpp"
+#include "tools/importer/unix_file_mode.hpp"
 
 namespace flexarm::master {
 namespace {
@@ -12,7 +13,7 @@ namespace {
 constexpr zip_uint16_t kDosTimeMidnight = 0;
 // DOS dates pack (years since 1980) << 9 | month << 5 | day.
 constexpr zip_uint16_t kDosDate1980January1 = (0U << 9) | (1U << 5) | 1U;
-constexpr zip_uint32_t kFileMode = S_IFREG | 0644;
+constexpr zip_uint32_t kFileMode = importer::unix_mode::kRegularFile | 0644;
 
 [[noreturn]] void cannotWrite(const std::filesystem::path& archive, const std::string& why) {
   throw Error(ErrorCode::Io, "cannot write '" + archive.string() + "': " + why);
@@ -44,7 +45,7 @@ void addEntry(zip_t* archive, const std::filesystem::path& path, const ZipEntry&
 
 void writeZip(const std::filesystem::path& archive, const std::vector<ZipEntry>& entries) {
   int code = ZIP_ER_OK;
-  importer::zip::Archive handle(zip_open(archive.c_str(), ZIP_CREATE | ZIP_TRUNCATE, &code));
+  importer::zip::Archive handle(zip_open(utf8Path(archive).c_str(), ZIP_CREATE | ZIP_TRUNCATE, &code));
   if (!handle) {
     importer::zip::ErrorRecord record(code);
     cannotWrite(archive, record.message());

@@ -63,7 +63,7 @@ CsvTable readCsv(const std::filesystem::path& file) {
 }
 
 void writeCsv(const std::filesystem::path& file, const CsvTable& table) {
-  std::ofstream out(file);
+  std::ofstream out(file, std::ios::binary);
   auto line = [&out](const std::vector<std::string>& fields) {
     for (std::size_t i = 0; i < fields.size(); ++i) out << (i ? "," : "") << fields[i];
     out << '\n';

@@ -1,7 +1,8 @@
 #include "tools/report/report_command.hpp"
 
+#if !defined(_WIN32)
 #include <sys/wait.h>
-#include <unistd.h>
+#endif
 
 #include <chrono>
 #include <cstdio>
@@ -14,6 +15,7 @@
 #include "common/number_text.hpp"
 #include "tools/report/report_page.hpp"
 #include "tools/report/report_sections.hpp"
+#include "tools/importer/program_path.hpp"
 
 namespace flexarm::report {
 namespace {
@@ -27,9 +29,8 @@ struct ReportOptions {
 };
 
 fs::path programFolder() {
-  std::error_code error;
-  const fs::path self = fs::read_symlink("/proc/self/exe", error);
-  return error ? fs::current_path() : self.parent_path();
+  const std::optional<fs::path> self = importer::runningProgramPath();
+  return self ? self->parent_path() : fs::current_path();
 }
 
 ReportOptions parseOptions(const std::vector<std::string>& arguments) {
@@ -60,11 +61,24 @@ ReportOptions parseOptions(const std::vector<std::string>& arguments) {
   return options;
 }
 
+#if defined(_WIN32)
+// cmd.exe: double quotes (a path cannot hold one); the whole line quoted once more, as
+// std::system hands it to "cmd /c".
+std::string shellQuoted(const std::string& text) { return "\"" + text + "\""; }
+constexpr const char* kDefaultPython = "python";
+bool exitedWithSuccess(int status) { return status == 0; }
+std::string systemLine(const std::string& command) { return "\"" + command + "\""; }
+#else
 std::string shellQuoted(const std::string& text) {
   std::string out = "'";
   for (const char c : text) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
   return out + "'";
 }
+// Debian's interpreter, which sees Debian's python3-matplotlib (a PATH python may not).
+constexpr const char* kDefaultPython = "/usr/bin/python3";
+bool exitedWithSuccess(int status) { return status != -1 && WIFEXITED(status) && WEXITSTATUS(status) == 0; }
+std::string systemLine(const std::string& command) { return command; }
+#endif
 
 void drawFigures(const fs::path& out) {
   const char* python = std::getenv("FLEXARM_PYTHON");
@@ -72,11 +86,9 @@ void drawFigures(const fs::path& out) {
   const fs::path scriptPath = script ? fs::path(script) : programFolder() / "plot_report.py";
   if (!fs::exists(scriptPath))
     throw Error(ErrorCode::Io, "report: the plotting script " + scriptPath.string() + " is missing (set FLEXARM_REPORT_SCRIPT)");
-  // Debian's interpreter, which sees Debian's python3-matplotlib (a PATH python may not).
-  const std::string command = shellQuoted(python ? python : "/usr/bin/python3") + " " + shellQuoted(scriptPath.string()) +
+  const std::string command = shellQuoted(python ? python : kDefaultPython) + " " + shellQuoted(scriptPath.string()) +
                               " " + shellQuoted(out.string());
-  const int status = std::system(command.c_str());
-  if (status == -1 || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+  if (!exitedWithSuccess(std::system(systemLine(command).c_str())))
     throw Error(ErrorCode::Io, "report: drawing the figures failed (" + command +
                                    "; it needs Debian's python3-matplotlib: apt-get install python3-matplotlib)");
 }
@@ -155,8 +167,8 @@ int runReportCommand(const std::vector<std::string>& arguments) {
   if (!page) throw Error(ErrorCode::Io, "report: cannot write " + (context.out / "index.html").string());
   std::size_t figures = 0;
   for (const Section& s : content.sections) figures += s.figures.size();
-  std::printf("wrote %s: %zu figures (PNG and SVG in %s), data in %s\n", (context.out / "index.html").c_str(), figures,
-              (context.out / "figures").c_str(), (context.out / "data").c_str());
+  std::printf("wrote %s: %zu figures (PNG and SVG in %s), data in %s\n", (context.out / "index.html").string().c_str(), figures,
+              (context.out / "figures").string().c_str(), (context.out / "data").string().c_str());
   return 0;
 }
 

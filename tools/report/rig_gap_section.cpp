@@ -18,7 +18,7 @@ std::string modes(const std::array<double, 3>& f) { return cell(f[0]) + ", " + c
 Section rigGapSection(const ReportContext& context) {
   const std::vector<model::RigGapRow> rows = model::rigGapStudy();
   {
-    std::ofstream out(context.data("rig_gap.csv"));
+    std::ofstream out(context.data("rig_gap.csv"), std::ios::binary);
     model::writeRigGapTable(out, rows);
   }
   Table table{"rig_gap", "Candidates for the gap in mode 1, each fitted to the rig's 11.72 Hz at 0 g", "",

@@ -8,7 +8,7 @@ add_library(flexarm_sweep STATIC
   case_runner.cpp
   case_worker.cpp
   study.cpp
-  isolated_workers.cpp
+  $<IF:$<BOOL:${WIN32}>,isolated_workers_windows.cpp,isolated_workers.cpp>
   mpi_study.cpp
   sweep_command.cpp)
 target_include_directories(flexarm_sweep PUBLIC ${PROJECT_SOURCE_DIR})

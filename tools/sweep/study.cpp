@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "common/error.hpp"
+#include "common/path_text.hpp"
 #include "common/number_text.hpp"
 #include "modelDescription/sha1.hpp"
 
@@ -27,7 +28,7 @@ class OrderedWriter {
   OrderedWriter(const std::filesystem::path& file, const std::string& header, std::vector<long> order,
                 std::map<long, std::string> ready)
       : file_(file), order_(std::move(order)), pending_(std::move(ready)) {
-    stream_ = std::fopen(file_.c_str(), "w");
+    stream_ = openFile(file_, "wb");
     if (stream_ == nullptr)
       throw Error(ErrorCode::Io, "cannot write the study file '" + file_.string() + "': " + std::strerror(errno));
     write(header);

@@ -1,6 +1,12 @@
 #include "tools/sweep/sweep_command.hpp"
 
+#if defined(_WIN32)
+#include <io.h>
+#define isatty _isatty
+#define fileno _fileno
+#else
 #include <unistd.h>
+#endif
 
 #include <cmath>
 #include <cstdio>
@@ -81,7 +87,7 @@ int runSweepCommand(const master::SweepCommand& command) {
     if (!out || !(out << merged) || !out.flush())
       throw Error(ErrorCode::Io, "cannot write '" + command.mergeOutput->string() + "'");
     if (!command.quiet)
-      std::printf("merged %zu shards into %s\n", command.mergeShards.size(), command.mergeOutput->c_str());
+      std::printf("merged %zu shards into %s\n", command.mergeShards.size(), command.mergeOutput->string().c_str());
     return 0;
   }
   if (isWorkerProcess()) return runWorkerProcess(command);
@@ -126,12 +132,12 @@ int runSweepCommand(const master::SweepCommand& command) {
     std::printf("study %s: %ld cases", report.id.c_str(), report.cases);
     if (report.resumed > 0) std::printf(" (%ld taken over from the file)", report.resumed);
     std::printf(", %ld run, %ld failed, in %.3g s (%.3g cases/s); %s\n", report.ran, report.failed, report.seconds,
-                report.seconds > 0 ? static_cast<double>(report.ran) / report.seconds : 0.0, spec.output.c_str());
+                report.seconds > 0 ? static_cast<double>(report.ran) / report.seconds : 0.0, spec.output.string().c_str());
   }
   if (report.interrupted) {
     std::fflush(stdout);
     std::fprintf(stderr, "flexarm: interrupted; %s holds the %ld cases done (--resume continues)\n",
-                 spec.output.c_str(), report.resumed + report.ran);
+                 spec.output.string().c_str(), report.resumed + report.ran);
     return kExitInterrupted;
   }
   return 0;
