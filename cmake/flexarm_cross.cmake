@@ -91,6 +91,11 @@ function(flexarm_add_cross_platform name)
       -DFLEXARM_BINARIES_ONLY:BOOL=ON -DFLEXARM_BUILD_MASTER:BOOL=${ARG_MASTER}
       -DFLEXARM_WERROR:BOOL=${FLEXARM_WERROR} -DFLEXARM_BUILD_TESTS:BOOL=OFF
       -DFLEXARM_BUILD_BENCHMARKS:BOOL=OFF -DFLEXARM_WITH_MPI:BOOL=OFF -DFLEXARM_WITH_REPORT:BOOL=OFF
+      # One translation unit per target (its sources concatenated): the sub-builds compile what the
+      # host already did, so they are CI's cost only; unity cut the win64 one's CPU time from 8.9
+      # to 5.6 min. The results do not change (cross_results_test, fmu_binaries_test), and code in
+      # a cross-built target must not repeat a name at namespace scope across its files.
+      -DCMAKE_UNITY_BUILD:BOOL=ON
       -DCMAKE_BUILD_TYPE:STRING=${CMAKE_BUILD_TYPE}
       "-DCMAKE_CXX_FLAGS_RELEASE:STRING=${CMAKE_CXX_FLAGS_RELEASE}"
       "-DCMAKE_C_FLAGS_RELEASE:STRING=${CMAKE_C_FLAGS_RELEASE}"

@@ -30,4 +30,10 @@ std::vector<std::string> splitCsvLine(const std::string& line, const std::string
   return fields;
 }
 
+std::string trimmed(const std::string& text) {
+  const auto first = text.find_first_not_of(" \t");
+  if (first == std::string::npos) return {};
+  return text.substr(first, text.find_last_not_of(" \t") - first + 1);
+}
+
 }  // namespace flexarm::sweep

@@ -6,6 +6,9 @@
 
 namespace flexarm::sweep {
 
+// `text` without leading and trailing spaces and tabs.
+std::string trimmed(const std::string& text);
+
 // Throws flexarm::Error(Parse) "<where>: ..." for an unterminated quoted field.
 std::vector<std::string> splitCsvLine(const std::string& line, const std::string& where);
 

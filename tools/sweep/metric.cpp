@@ -6,11 +6,12 @@
 #include <limits>
 
 #include "common/error.hpp"
+#include "tools/sweep/csv_fields.hpp"
 
 namespace flexarm::sweep {
 namespace {
 
-[[noreturn]] void invalid(const std::string& message) { throw Error(ErrorCode::InvalidArgument, message); }
+[[noreturn]] void invalidMetric(const std::string& message) { throw Error(ErrorCode::InvalidArgument, message); }
 
 struct MoveName {
   const char* name;
@@ -23,12 +24,6 @@ constexpr MoveName kMoveNames[] = {{"rise", MoveFigure::Rise},
                                    {"residualVibration", MoveFigure::ResidualVibration},
                                    {"peakTorque", MoveFigure::PeakTorque},
                                    {"controlEnergy", MoveFigure::ControlEnergy}};
-
-std::string trimmed(const std::string& text) {
-  const auto first = text.find_first_not_of(" \t");
-  if (first == std::string::npos) return {};
-  return text.substr(first, text.find_last_not_of(" \t") - first + 1);
-}
 
 double asNumber(const master::Value& v) {
   if (const double* d = std::get_if<double>(&v)) return *d;
@@ -44,11 +39,11 @@ bool isSeries(MetricKind k) { return k != MetricKind::Value && k != MetricKind::
 Metric parseMetric(const std::string& text) {
   // NAME=EXPR, or EXPR alone, which is then its own name ("settling", "max(plant.hubAngle)").
   const std::size_t equals = text.find('=');
-  if (equals == 0) invalid("--metric '" + text + "': expected NAME=EXPR or EXPR");
+  if (equals == 0) invalidMetric("--metric '" + text + "': expected NAME=EXPR or EXPR");
   Metric m;
   m.name = trimmed(equals == std::string::npos ? text : text.substr(0, equals));
   if (m.name.empty() || m.name.find_first_of(",\"\r\n") != std::string::npos)
-    invalid("--metric '" + text + "': the name must be a plain word, without commas or quotes (NAME=EXPR)");
+    invalidMetric("--metric '" + text + "': the name must be a plain word, without commas or quotes (NAME=EXPR)");
   const std::string expression = trimmed(equals == std::string::npos ? text : text.substr(equals + 1));
   for (const MoveName& move : kMoveNames) {
     if (expression == move.name) {
@@ -59,14 +54,14 @@ Metric parseMetric(const std::string& text) {
   }
   const std::size_t open = expression.find('(');
   if (open == std::string::npos || expression.back() != ')')
-    invalid("--metric '" + text + "': '" + expression +
+    invalidMetric("--metric '" + text + "': '" + expression +
             "' is not final(C.V), min(C.V), max(C.V), ptp(C.V), mean(C.V,T0,T1), value(C.V) or a move metric "
             "(rise, settling, overshoot, finalError, residualVibration, peakTorque, controlEnergy)");
   const std::string function = trimmed(expression.substr(0, open));
   std::string inside = expression.substr(open + 1, expression.size() - open - 2);
   if (function == "mean") {
     const std::size_t c1 = inside.find(','), c2 = c1 == std::string::npos ? c1 : inside.find(',', c1 + 1);
-    if (c2 == std::string::npos) invalid("--metric '" + text + "': mean(C.V,T0,T1) needs a variable and a window");
+    if (c2 == std::string::npos) invalidMetric("--metric '" + text + "': mean(C.V,T0,T1) needs a variable and a window");
     char* end = nullptr;
     const std::string t0 = trimmed(inside.substr(c1 + 1, c2 - c1 - 1)), t1 = trimmed(inside.substr(c2 + 1));
     m.from = std::strtod(t0.c_str(), &end);
@@ -74,7 +69,7 @@ Metric parseMetric(const std::string& text) {
     m.to = std::strtod(t1.c_str(), &end);
     const bool toOk = !t1.empty() && end == t1.c_str() + t1.size();
     if (!fromOk || !toOk || !std::isfinite(m.from) || !std::isfinite(m.to) || !(m.from <= m.to))
-      invalid("--metric '" + text + "': the window T0, T1 must be finite numbers with T0 <= T1");
+      invalidMetric("--metric '" + text + "': the window T0, T1 must be finite numbers with T0 <= T1");
     inside = inside.substr(0, c1);
     m.kind = MetricKind::Mean;
   } else if (function == "final") {
@@ -88,11 +83,11 @@ Metric parseMetric(const std::string& text) {
   } else if (function == "value") {
     m.kind = MetricKind::Value;
   } else {
-    invalid("--metric '" + text + "': unknown function '" + function + "' (final, min, max, ptp, mean, value)");
+    invalidMetric("--metric '" + text + "': unknown function '" + function + "' (final, min, max, ptp, mean, value)");
   }
   m.variable = trimmed(inside);
   if (m.variable.find('.') == std::string::npos)
-    invalid("--metric '" + text + "': '" + m.variable + "' is not component.variable");
+    invalidMetric("--metric '" + text + "': '" + m.variable + "' is not component.variable");
   return m;
 }
 
@@ -118,21 +113,21 @@ std::vector<Metric> defaultMetrics(const master::LoadedSystem& system, bool simu
 }
 
 void checkMetrics(const std::vector<Metric>& metrics, const master::LoadedSystem& system, bool simulated) {
-  if (metrics.empty()) invalid(simulated ? "the study has no metric (the system declares no move and has no output)"
+  if (metrics.empty()) invalidMetric(simulated ? "the study has no metric (the system declares no move and has no output)"
                       : "the study has no metric (no component has a calculated parameter)");
   for (std::size_t i = 0; i < metrics.size(); ++i) {
     const Metric& m = metrics[i];
     for (std::size_t j = 0; j < i; ++j)
-      if (metrics[j].name == m.name) invalid("--metric: the name '" + m.name + "' is used twice");
+      if (metrics[j].name == m.name) invalidMetric("--metric: the name '" + m.name + "' is used twice");
     if (m.kind == MetricKind::Move && !system.annotations.move)
-      invalid("--metric " + m.name + ": the system declares no move (org.flexarm.metrics annotation)");
+      invalidMetric("--metric " + m.name + ": the system declares no move (org.flexarm.metrics annotation)");
     if (!simulated && m.kind != MetricKind::Value)
-      invalid("--metric " + m.name + ": needs a simulation; with --no-simulation only value(C.V) can be computed");
+      invalidMetric("--metric " + m.name + ": needs a simulation; with --no-simulation only value(C.V) can be computed");
     if (m.kind != MetricKind::Move) {
       try {
         system.resolve(m.variable);
       } catch (const Error& error) {
-        invalid("--metric " + m.name + ": " + error.what());
+        invalidMetric("--metric " + m.name + ": " + error.what());
       }
     }
   }
