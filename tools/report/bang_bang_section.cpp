@@ -11,7 +11,6 @@
 namespace flexarm::report {
 namespace {
 
-constexpr double kDeg = 180.0 / std::numbers::pi;
 
 std::string runFile(int elements) { return "bang_bang_20g_n" + std::to_string(elements) + ".csv"; }
 

@@ -9,7 +9,6 @@
 namespace flexarm::report {
 namespace {
 
-constexpr double kDeg = 180.0 / std::numbers::pi;
 
 struct Controller {
   const char* name;

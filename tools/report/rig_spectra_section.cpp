@@ -14,7 +14,6 @@
 namespace flexarm::report {
 namespace {
 
-constexpr double kDeg = 180.0 / std::numbers::pi;
 constexpr std::array<double, 3> kPayloads{0.0, 0.02, 0.06};
 
 struct Signal {

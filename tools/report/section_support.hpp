@@ -1,6 +1,7 @@
 #pragma once
 // Small pieces the sections share: a study of a built scenario, looking rows up in a study's
 // table, numbers for a table cell.
+#include <numbers>
 #include <string>
 #include <utility>
 #include <vector>
@@ -10,6 +11,9 @@
 #include "tools/report/report_runs.hpp"
 
 namespace flexarm::report {
+
+// Degrees per radian: the report shows angles in degrees, the model works in radians.
+inline constexpr double kDeg = 180.0 / std::numbers::pi;
 
 master::SweepCommand studyOf(const ReportContext& context, const std::string& scenario);
 master::RunOptions runOf(const ReportContext& context, const std::string& scenario);

@@ -11,7 +11,6 @@
 namespace flexarm::report {
 namespace {
 
-constexpr double kDeg = 180.0 / std::numbers::pi;
 constexpr double kTargets[2] = {30.0 / kDeg, -30.0 / kDeg};
 constexpr double kBand = 0.5 / kDeg;  // "rotated": within 0.5 deg of the target for good
 
