@@ -1,13 +1,5 @@
 #include "tools/sweep/sweep_command.hpp"
 
-#if defined(_WIN32)
-#include <io.h>
-#define isatty _isatty
-#define fileno _fileno
-#else
-#include <unistd.h>
-#endif
-
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -15,6 +7,7 @@
 
 #include "common/error.hpp"
 #include "tools/master/interrupt.hpp"
+#include "tools/master/progress_bar.hpp"
 #include "tools/sweep/case_runner.hpp"
 #include "tools/sweep/isolated_workers.hpp"
 #include "tools/sweep/mpi_study.hpp"
@@ -110,7 +103,7 @@ int runSweepCommand(const master::SweepCommand& command) {
   spec.cases.interrupt = &master::InterruptGuard::flag();
   StudyHooks hooks;
   hooks.interrupt = spec.cases.interrupt;
-  const bool showProgress = !command.quiet && isatty(fileno(stderr));
+  const bool showProgress = !command.quiet && master::ProgressBar::isTerminal(stderr);
   if (showProgress) {
     hooks.progress = [](const StudyProgress& p) {
       const double rate = p.seconds > 0 ? static_cast<double>(p.done) / p.seconds : 0.0;
