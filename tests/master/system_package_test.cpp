@@ -76,9 +76,12 @@ TEST_F(SystemPackageTest, NotAZipAndHostileEntriesAreRefusedNamingTheArchive) {
   writeText(path("text.ssp"), "<ssd:SystemStructureDescription/>");
   EXPECT_NE(error(path("text.ssp")).find("archive '" + path("text.ssp").string() + "': is not a zip archive"),
             std::string::npos);
-  ZipBuilder(path("climb.ssp")).addFile("SystemStructure.ssd", "<x/>").addFile("../x", "outside").close();
-  EXPECT_NE(error(path("climb.ssp")).find("entry '../x'"), std::string::npos);
-  EXPECT_FALSE(fs::exists(folder_.path().parent_path() / "x"));
+  // The climbing entry is named after this test's own folder, so that a file another program left
+  // in the shared temporary folder cannot be taken for one this archive wrote.
+  const std::string outside = folder_.path().filename().string() + "-outside";
+  ZipBuilder(path("climb.ssp")).addFile("SystemStructure.ssd", "<x/>").addFile("../" + outside, "outside").close();
+  EXPECT_NE(error(path("climb.ssp")).find("entry '../" + outside + "'"), std::string::npos);
+  EXPECT_FALSE(fs::exists(folder_.path().parent_path() / outside));
   ZipBuilder(path("link.ssp")).addFile("SystemStructure.ssd", "<x/>").addSymbolicLink("resources", "/etc").close();
   EXPECT_NE(error(path("link.ssp")).find("is a symbolic link"), std::string::npos);
 }
