@@ -36,6 +36,8 @@ set(FLEXARM_PREBUILT_CORE_DIR "" CACHE PATH
     "An ordinary build folder whose flexarm_model and flexarm_control this build links instead of compiling them (cmake/flexarm_prebuilt_core.cmake)")
 set(FLEXARM_FMI2_SCHEMA_DIR "${CMAKE_SOURCE_DIR}/../shared/fmi2-schema" CACHE PATH
     "Folder with the official FMI 2.0 XSD files (used by the schema checks when it exists)")
+set(FLEXARM_FMI3_STANDARD_DIR "${CMAKE_SOURCE_DIR}/../shared/fmi3-standard" CACHE PATH
+    "Folder with the FMI 3.0.2 standard's headers, schemas and text (tests compare against it when it exists)")
 
 if(FLEXARM_BINARIES_ONLY)
   set(FLEXARM_BUILD_TESTS OFF)
@@ -105,6 +107,7 @@ if(FLEXARM_CROSS AND NOT FLEXARM_BINARIES_ONLY)
 endif()
 
 add_subdirectory(fmi2)
+add_subdirectory(fmi3)
 add_subdirectory(model)
 add_subdirectory(controllers)
 add_subdirectory(modelDescription)

@@ -25,6 +25,19 @@ endfunction()
 flexarm_add_tools_test(fmi2_headers_test
   SOURCES fmi2_headers_test.cpp fmi2_prefixed_functions.c LIBS flexarm_fmi2_headers)
 
+# ---- fmi3 headers ----
+# The comparison with the standard's own headers is compiled where ../shared/fmi3-standard is
+# present; elsewhere one test says it was skipped.
+flexarm_add_tools_test(fmi3_headers_test
+  SOURCES fmi3_headers_test.cpp fmi3_prefixed_functions.c fmi3_override_prefix_functions.c
+  LIBS flexarm_fmi3_headers)
+if(EXISTS ${FLEXARM_FMI3_STANDARD_DIR}/headers/fmi3FunctionTypes.h)
+  target_sources(fmi3_headers_test PRIVATE fmi3_standard_headers_test.cpp
+                 fmi3_functions_over_standard_types.cpp fmi3_standard_functions_over_own_types.cpp)
+  target_include_directories(fmi3_headers_test PRIVATE ${FLEXARM_FMI3_STANDARD_DIR})
+  target_compile_definitions(fmi3_headers_test PRIVATE FLEXARM_FMI3_STANDARD_HEADERS)
+endif()
+
 # ---- tools/importer ----
 flexarm_add_tools_test(temporary_folder_test SOURCES temporary_folder_test.cpp LIBS flexarm_importer)
 flexarm_add_tools_test(archive_entry_name_test
