@@ -13,7 +13,8 @@ add_library(flexarm_md_core STATIC
   sha1.cpp
   guid.cpp
   describe.cpp
-  rules.cpp)
+  rules.cpp
+  fmi3_model_description.cpp)
 target_include_directories(flexarm_md_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(flexarm_md_core PRIVATE flexarm_warnings)
 
@@ -24,5 +25,6 @@ add_library(flexarm_md_xml STATIC
   xml_support.cpp
   writer.cpp
   parser.cpp
+  fmi3_parser.cpp
   xsd_check.cpp)
 target_link_libraries(flexarm_md_xml PUBLIC flexarm_md_core PRIVATE LibXml2::LibXml2 flexarm_warnings)

@@ -71,3 +71,9 @@ endforeach()
 # The two-link scenarios against the two-link libraries run directly.
 flexarm_add_master_test(two_link_scenarios_test FMUS LIBS flexarm_two_link_control)
 add_dependencies(two_link_scenarios_test TwoLinkArm_fmu TwoLinkComputedTorque_fmu TwoLinkLqr_fmu)
+
+# The Reference FMUs 3.0 (../shared/reference-fmus/3.0), beside the 2.0 ones in mixed systems.
+flexarm_add_master_test(reference_fmus3_test EXECUTABLE SOURCES ${PROJECT_SOURCE_DIR}/tests/tools/zip_builder.cpp)
+target_compile_definitions(reference_fmus3_test PRIVATE
+  "FLEXARM_REFERENCE_FMU3_DIR=\"${PROJECT_SOURCE_DIR}/../shared/reference-fmus/3.0\""
+  "FLEXARM_REFERENCE_FMU_DIR=\"${PROJECT_SOURCE_DIR}/../shared/reference-fmus/2.0\"")

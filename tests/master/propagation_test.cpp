@@ -22,7 +22,7 @@ class PropagationTest : public ::testing::Test {
     system_ = std::make_unique<LoadedSystem>(loadSystem(ssd.writeTo(folder_.path() / "s.ssd")));
     graph_ = std::make_unique<PortGraph>(*system_);
     for (const SystemComponent& c : system_->components) {
-      instances_.push_back(c.package->instantiate(c.name, false, testing::silentLog()));
+      instances_.push_back(importer::FmuInstance(c.package->instantiate(c.name, false, testing::silentLog())));
       instances_.back().setupExperiment(std::nullopt, 0.0, std::nullopt);
       instances_.back().enterInitializationMode();
       for (const auto& [index, value] : c.bindings) {
@@ -39,7 +39,7 @@ class PropagationTest : public ::testing::Test {
   importer::TemporaryFolder folder_{"flexarm-master-test-"};
   std::unique_ptr<LoadedSystem> system_;
   std::unique_ptr<PortGraph> graph_;
-  std::vector<importer::Fmi2Instance> instances_;
+  std::vector<importer::FmuInstance> instances_;
 };
 
 SsdBuilder chain() {
@@ -137,7 +137,7 @@ TEST_F(PropagationTest, RefreshingInputsReadsTheFeedingOutputsAsTheyAreNow) {
             .connect("src.y", "g.u"));
   Propagator propagator(*system_, *graph_);
   propagator.propagate(instances_, allDue(), 0.0);
-  for (importer::Fmi2Instance& instance : instances_) instance.exitInitializationMode();
+  for (importer::FmuInstance& instance : instances_) instance.exitInitializationMode();
   ASSERT_EQ(instances_[0].doStep(0.0, 0.5), importer::StepResult::Completed);  // src.y = 0.5 now
   EXPECT_EQ(value("g.u"), 0.0);
   propagator.refreshInputs(instances_, 1);

@@ -80,7 +80,7 @@ TEST(Value, StartValueComesFromTheDescriptionOrIsZero) {
 TEST(Value, WriteAndReadGoThroughTheFmusTypedCalls) {
   const importer::FmuPackage package(testing::masterTestFmu("TestGain"));
   const md::ModelDescription& d = package.description();
-  importer::Fmi2Instance gain = package.instantiate("gain", false, testing::silentLog());
+  importer::FmuInstance gain = package.open({"gain", {}, {}, false, false, testing::silentLog()});
   gain.setupExperiment(std::nullopt, 0.0, std::nullopt);
   gain.enterInitializationMode();
   writeValue(gain, *d.findVariable("k"), 3.0);

@@ -16,6 +16,7 @@ endforeach()
 set(md_xml_tests
   writer_test
   parser_test
+  fmi3_parser_test
   xsd_check_test)
 foreach(t ${md_xml_tests})
   flexarm_add_test(md_${t} SOURCES ${t}.cpp LIBS flexarm_md_xml LABELS modelDescription)

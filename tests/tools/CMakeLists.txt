@@ -53,6 +53,7 @@ flexarm_add_tools_test(fmi2_logger_test SOURCES fmi2_logger_test.cpp LIBS flexar
 flexarm_add_tools_test(resource_uri_test SOURCES resource_uri_test.cpp LIBS flexarm_importer)
 flexarm_add_tools_test(fmi2_instance_test
   SOURCES fmi2_instance_test.cpp LIBS flexarm_importer Threads::Threads NEEDS_FMUS)
+flexarm_add_tools_test(fmi3_scalar_view_test SOURCES fmi3_scalar_view_test.cpp LIBS flexarm_importer)
 flexarm_add_tools_test(fmu_package_test
   SOURCES fmu_package_test.cpp zip_builder.cpp LIBS flexarm_importer NEEDS_FMUS)
 

@@ -16,7 +16,9 @@ constexpr int kMaxMessageBytes = 1 << 20;
 }  // namespace
 
 std::string formatLogLine(const LogMessage& message) {
-  return "[" + message.instanceName + "] [" + statusName(message.status) + "] [" +
+  std::string status = statusName(message.status);
+  if (message.fmiVersion == 3 && status.rfind("fmi2", 0) == 0) status[3] = '3';
+  return "[" + message.instanceName + "] [" + status + "] [" +
          message.category + "] " + message.message;
 }
 

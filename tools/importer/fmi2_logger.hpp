@@ -18,6 +18,7 @@ struct LogMessage {
   fmi2Status status = fmi2OK;
   std::string category;
   std::string message;  // already formatted from the FMU's printf-style format and arguments
+  int fmiVersion = 2;   // 3 for an FMI 3.0 FMU: the status is then named fmi3OK, ... (same values)
 };
 
 // "[instance] [status] [category] message"

@@ -6,10 +6,9 @@ namespace flexarm::importer {
 namespace {
 
 std::string composeMessage(const std::string& function, const std::string& instanceName,
-                           fmi2Status status, const std::string& lastLogLine,
+                           const std::string& status, const std::string& lastLogLine,
                            const std::string& detail) {
-  std::string message = function + " failed for instance '" + instanceName + "' with " +
-                        statusName(status);
+  std::string message = function + " failed for instance '" + instanceName + "' with " + status;
   if (!detail.empty()) {
     message += " (" + detail + ")";
   }
@@ -38,13 +37,19 @@ std::string statusName(fmi2Status status) {
   return "unknown fmi2Status " + std::to_string(static_cast<int>(status));
 }
 
-Fmi2CallError::Fmi2CallError(std::string function, std::string instanceName, fmi2Status status,
-                             std::string lastLogLine, const std::string& detail)
+FmuCallError::FmuCallError(std::string function, std::string instanceName, fmi2Status status,
+                           std::string statusName, std::string lastLogLine, const std::string& detail)
     : Error(ErrorCode::SolverFailure,
-            composeMessage(function, instanceName, status, lastLogLine, detail)),
+            composeMessage(function, instanceName, statusName, lastLogLine, detail)),
       function_(std::move(function)),
       instanceName_(std::move(instanceName)),
       status_(status),
+      statusName_(std::move(statusName)),
       lastLogLine_(std::move(lastLogLine)) {}
+
+Fmi2CallError::Fmi2CallError(std::string function, std::string instanceName, fmi2Status status,
+                             std::string lastLogLine, const std::string& detail)
+    : FmuCallError(std::move(function), std::move(instanceName), status, importer::statusName(status),
+                   std::move(lastLogLine), detail) {}
 
 }  // namespace flexarm::importer

@@ -47,6 +47,21 @@ inline constexpr std::string_view kSharedLibrarySuffix = ".so";
 #error "flexarm: no FMI 2.0 platform folder is defined for this target (tools/importer/platform.hpp)"
 #endif
 
+// FMI 3.0 names the binaries' folders by platform tuple, <arch>-<sys> (FMI 3.0 section 2.5.1.4.1):
+// the one of this program, where an FMI 3.0 FMU's binary for it lies.
+#if defined(_WIN64)
+inline constexpr std::string_view kHostPlatformTuple = "x86_64-windows";
+#elif defined(__linux__) && defined(__aarch64__)
+inline constexpr std::string_view kHostPlatformTuple = "aarch64-linux";
+#elif defined(__linux__) && defined(__x86_64__)
+inline constexpr std::string_view kHostPlatformTuple = "x86_64-linux";
+#endif
+
+// "binaries/<tuple>/<modelIdentifier><suffix>", the entry of the FMI 3.0 binary this program loads.
+inline std::string hostFmi3BinaryEntryName(const std::string& modelIdentifier) {
+  return "binaries/" + std::string(kHostPlatformTuple) + "/" + modelIdentifier + std::string(kSharedLibrarySuffix);
+}
+
 // A known platform folder by name, or nullptr.
 constexpr const PlatformFolder* findPlatformFolder(std::string_view name) {
   for (const PlatformFolder& folder : kPlatformFolders) {

@@ -88,7 +88,7 @@ std::string formatFmuInfo(const md::ModelDescription& d) {
   };
   line("model name", d.modelName);
   line("FMI version", d.fmiVersion);
-  line("GUID", d.guid);
+  line(d.fmiVersion == "3.0" ? "token" : "GUID", d.guid);  // FMI 3.0's instantiationToken
   line("generation tool", orDash(d.generationTool));
   if (!d.description.empty()) {
     line("description", d.description);

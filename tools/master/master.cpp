@@ -95,17 +95,17 @@ void Master::fillDue(long k, std::vector<bool>& due) const {
   }
 }
 
-importer::Fmi2Instance& Master::instance(std::size_t component) { return instances_.at(component); }
+importer::FmuInstance& Master::instance(std::size_t component) { return instances_.at(component); }
 
 Value Master::read(const VariableRef& ref) {
   return readValue(instance(ref.component), system_.variable(ref));
 }
 
-importer::Fmi2Instance Master::instantiate(std::size_t component) const {
+importer::FmuInstance Master::instantiate(std::size_t component) const {
   importer::InstanceSettings instanceSettings;
   instanceSettings.instanceName = system_.components[component].name;
   instanceSettings.sink = settings_.fmuLog;
-  return system_.components[component].package->instantiate(std::move(instanceSettings));
+  return system_.components[component].package->open(std::move(instanceSettings));
 }
 
 void Master::initialize() {
@@ -139,14 +139,15 @@ void Master::restart(std::vector<Assignment> assignments) {
   }
   propagator_.reset();
   endedBy_.reset();
+  endAfterStep_.reset();
   initializeInstances();
 }
 
 void Master::initializeInstances() {
-  for (importer::Fmi2Instance& instance : instances_) {
+  for (importer::FmuInstance& instance : instances_) {
     instance.setupExperiment(settings_.tolerance, settings_.startTime, settings_.stopTime);
   }
-  for (importer::Fmi2Instance& instance : instances_) {
+  for (importer::FmuInstance& instance : instances_) {
     instance.enterInitializationMode();
   }
   const auto assign = [&](const VariableRef& target, const Value& value, const char* origin) {
@@ -167,7 +168,7 @@ void Master::initializeInstances() {
   }
   const std::vector<bool> all(system_.components.size(), true);
   propagator_.propagate(instances_, all, settings_.startTime);
-  for (importer::Fmi2Instance& instance : instances_) {
+  for (importer::FmuInstance& instance : instances_) {
     instance.exitInitializationMode();
   }
   propagator_.propagate(instances_, all, settings_.startTime);
@@ -176,7 +177,7 @@ void Master::initializeInstances() {
 }
 
 bool Master::stepComponent(std::size_t component) {
-  importer::Fmi2Instance& instance = instances_[component];
+  importer::FmuInstance& instance = instances_[component];
   const double time = timeAt(step_);
   const double size = multiples_[component] * settings_.stepSize;
   const std::string& name = system_.components[component].name;
@@ -188,19 +189,23 @@ bool Master::stepComponent(std::size_t component) {
   importer::StepResult result = importer::StepResult::Completed;
   try {
     result = instance.doStep(time, size);
-  } catch (const importer::Fmi2CallError& error) {
+  } catch (const importer::FmuCallError& error) {
     throw StepFailure(name, time, error.status(),
                       "component '" + name + "' failed the step from t = " + secondsText(time) +
-                          " (" + importer::statusName(error.status()) + ")" + lastMessage());
+                          " (" + error.statusName() + ")" + lastMessage());
   }
   if (result == importer::StepResult::Discarded) {
-    if (instance.getBooleanStatus(fmi2Terminated).value_or(false)) {
+    if (instance.terminatedAfterDiscard()) {
       endedBy_ = EndRequest{name, time};
       return false;
     }
     throw StepFailure(name, time, fmi2Discard,
                       "component '" + name + "' discarded the step from t = " + secondsText(time) +
-                          " (fmi2Discard)" + lastMessage());
+                          " (" + instance.statusName(fmi2Discard) + ")" + lastMessage());
+  }
+  if (instance.endsSimulation() && !endAfterStep_) {
+    // FMI 3.0: the step (and its event iteration) completed, and the FMU asks to end here.
+    endAfterStep_ = EndRequest{name, timeAt(step_ + 1), true};
   }
   return true;
 }
@@ -233,10 +238,14 @@ void Master::advance() {
   ++step_;
   fillDue(step_, due);
   propagator_.propagate(instances_, due, timeAt(step_));
+  if (endAfterStep_) {
+    endedBy_ = std::move(endAfterStep_);  // the run ends at t_{k+1}, after its propagation
+    endAfterStep_.reset();
+  }
 }
 
 void Master::terminate() {
-  for (importer::Fmi2Instance& instance : instances_) {
+  for (importer::FmuInstance& instance : instances_) {
     instance.terminate();
   }
 }

@@ -24,8 +24,19 @@
 // doStep(t_k, m h); its inputs are written only at those points and hold in between, and its
 // outputs hold between its steps. N must be a multiple of every m.
 //
-// Failure. fmi2Discard or fmi2Error from a doStep throws StepFailure naming the component, the
-// time and the status, with the FMU's last log line. The instances are freed when the Master is
+// FMI versions. Components may be FMI 2.0 or FMI 3.0 co-simulation FMUs, mixed: the master calls
+// them through importer::FmuInstance, which makes an FMI 3.0 FMU look as the FMI 2.0 calling
+// sequence above expects (fmi2SetupExperiment's arguments go to fmi3EnterInitializationMode, the
+// events an FMI 3.0 step reports are handled inside its doStep, reads in Step Mode are served
+// from the values the last step computed: fmi3_cosimulation.hpp).
+//
+// Ending early. An FMI 2.0 component ends the simulation by discarding a step and answering
+// fmi2Terminated = true: the run ends at t_k, where that step started. An FMI 3.0 component
+// answers terminateSimulation from a completed step or its event iteration: the other due
+// components still take the step and the run ends at t_{k+1}, after its propagation.
+//
+// Failure. fmi2Discard or fmi2Error (fmi3Discard, fmi3Error) from a doStep throws StepFailure
+// naming the component, the time and the status, with the FMU's last log line. The instances are freed when the Master is
 // destroyed, whatever happened (FMI 2.0 allows fmi2FreeInstance in every state); terminate() is
 // for a run that ends normally or is interrupted.
 #include <cstddef>
@@ -35,7 +46,7 @@
 #include <vector>
 
 #include "common/error.hpp"
-#include "tools/importer/fmi2_instance.hpp"
+#include "tools/importer/fmu_instance.hpp"
 #include "tools/master/algorithm.hpp"
 #include "tools/master/assignment.hpp"
 #include "tools/master/loaded_system.hpp"
@@ -93,10 +104,13 @@ class Master {
   double currentTime() const { return timeAt(step_); }
   bool finished() const noexcept { return step_ >= stepCount_ || endedBy_.has_value(); }
   // A component that discarded a step and answered fmi2Terminated = true wants the simulation to
-  // end (FMI 2.0 section 4.2.3): the run ends at the point the step started from.
+  // end (FMI 2.0 section 4.2.3): the run ends at the point the step started from. An FMI 3.0
+  // component that answered terminateSimulation (FMI 3.0 section 4.2.1) ends it at the point its
+  // step reached.
   struct EndRequest {
     std::string component;
     double time = 0.0;
+    bool afterStep = false;  // FMI 3.0: the step completed and the run ends at its end
   };
   const std::optional<EndRequest>& endedBy() const noexcept { return endedBy_; }
   const LoopStatistics& loopStatistics() const noexcept { return propagator_.statistics(); }
@@ -117,15 +131,15 @@ class Master {
   // fmi2Terminate on every instance.
   void terminate();
 
-  importer::Fmi2Instance& instance(std::size_t component);
+  importer::FmuInstance& instance(std::size_t component);
   Value read(const VariableRef& ref);
 
  private:
   std::vector<bool> dueAt(long k) const;
   void fillDue(long k, std::vector<bool>& due) const;
-  // False when the component ended the simulation (fmi2Discard with fmi2Terminated).
+  // False when the component ended the simulation at t_k (fmi2Discard with fmi2Terminated).
   bool stepComponent(std::size_t component);
-  importer::Fmi2Instance instantiate(std::size_t component) const;
+  importer::FmuInstance instantiate(std::size_t component) const;
   void initializeInstances();  // setup, initialisation mode, bindings, assignments, propagation
 
   const LoadedSystem& system_;
@@ -137,10 +151,11 @@ class Master {
   long step_ = 0;
   std::vector<bool> due_;  // which components step at the current point (reused every step)
   std::optional<EndRequest> endedBy_;
+  std::optional<EndRequest> endAfterStep_;  // an FMI 3.0 terminateSimulation during this step
   std::size_t resetsRefused_ = 0;
   bool cannotRestart_ = false;
   Propagator propagator_;
-  std::vector<importer::Fmi2Instance> instances_;  // each freed (fmi2FreeInstance) with the Master
+  std::vector<importer::FmuInstance> instances_;  // each freed (fmi2FreeInstance) with the Master
 };
 
 }  // namespace flexarm::master

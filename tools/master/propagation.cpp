@@ -116,18 +116,18 @@ void Propagator::buildStages() {
   }
 }
 
-void Propagator::readOutput(std::span<importer::Fmi2Instance> instances, std::size_t node) {
+void Propagator::readOutput(std::span<importer::FmuInstance> instances, std::size_t node) {
   const VariableRef& port = graph_.nodes()[node].port;
   values_[node] = readValue(instances[port.component], system_.variable(port));
 }
 
-void Propagator::writeInput(std::span<importer::Fmi2Instance> instances, std::size_t node, Value value) {
+void Propagator::writeInput(std::span<importer::FmuInstance> instances, std::size_t node, Value value) {
   const VariableRef& port = graph_.nodes()[node].port;
   writeValue(instances[port.component], system_.variable(port), value);
   values_[node] = std::move(value);
 }
 
-void Propagator::propagate(std::span<importer::Fmi2Instance> instances, const std::vector<bool>& due,
+void Propagator::propagate(std::span<importer::FmuInstance> instances, const std::vector<bool>& due,
                            double time) {
   for (Stage& stage : stages_) {
     for (RealTransfer& t : stage.reads) {
@@ -163,7 +163,7 @@ void Propagator::propagate(std::span<importer::Fmi2Instance> instances, const st
   }
 }
 
-void Propagator::refreshInputs(std::span<importer::Fmi2Instance> instances, std::size_t component) {
+void Propagator::refreshInputs(std::span<importer::FmuInstance> instances, std::size_t component) {
   for (const std::size_t node : inputsOf_.at(component)) {
     const std::size_t source = graph_.nodes()[node].source;
     readOutput(instances, source);
@@ -171,7 +171,7 @@ void Propagator::refreshInputs(std::span<importer::Fmi2Instance> instances, std:
   }
 }
 
-void Propagator::solveLoop(std::span<importer::Fmi2Instance> instances, const PropagationGroup& group,
+void Propagator::solveLoop(std::span<importer::FmuInstance> instances, const PropagationGroup& group,
                            const std::vector<bool>& due, double time) {
   std::vector<std::size_t> inputs, outputs;
   for (const std::size_t node : group.nodes) {

@@ -22,10 +22,11 @@
 // and the residual. G is a contraction, and the iteration converges, when the loop gain is below
 // one (for two gains k1 and k2 in a loop: |k1 k2| < 1).
 #include <cstddef>
+#include <cstdint>
 #include <span>
 #include <vector>
 
-#include "tools/importer/fmi2_instance.hpp"
+#include "tools/importer/fmu_instance.hpp"
 #include "tools/master/loaded_system.hpp"
 #include "tools/master/port_graph.hpp"
 #include "tools/master/value.hpp"
@@ -49,11 +50,11 @@ class Propagator {
   Propagator(const LoadedSystem& system, const PortGraph& graph, LoopSolverSettings settings = {});
 
   // `instances` and `due` are indexed by component. `time` only names the instant in messages.
-  void propagate(std::span<importer::Fmi2Instance> instances, const std::vector<bool>& due, double time);
+  void propagate(std::span<importer::FmuInstance> instances, const std::vector<bool>& due, double time);
 
   // Gauss-Seidel: writes every connected input of `component` from the current value of the
   // output that feeds it (read now, after the components stepped before it).
-  void refreshInputs(std::span<importer::Fmi2Instance> instances, std::size_t component);
+  void refreshInputs(std::span<importer::FmuInstance> instances, std::size_t component);
 
   const LoopStatistics& statistics() const noexcept { return statistics_; }
   // Back to the start values and no statistics, as when constructed (for a restarted run).
@@ -63,7 +64,7 @@ class Propagator {
   // One batched call: every Real output (or input) of one component in one stage.
   struct RealTransfer {
     std::size_t component = 0;
-    std::vector<fmi2ValueReference> references;
+    std::vector<std::uint32_t> references;
     std::vector<std::size_t> nodes;
     std::vector<double> values;  // the call's buffer, sized once
   };
@@ -75,9 +76,9 @@ class Propagator {
   void buildStages();
   static RealTransfer& transferFor(std::vector<RealTransfer>& transfers, std::size_t component);
 
-  void readOutput(std::span<importer::Fmi2Instance> instances, std::size_t node);
-  void writeInput(std::span<importer::Fmi2Instance> instances, std::size_t node, Value value);
-  void solveLoop(std::span<importer::Fmi2Instance> instances, const PropagationGroup& group,
+  void readOutput(std::span<importer::FmuInstance> instances, std::size_t node);
+  void writeInput(std::span<importer::FmuInstance> instances, std::size_t node, Value value);
+  void solveLoop(std::span<importer::FmuInstance> instances, const PropagationGroup& group,
                  const std::vector<bool>& due, double time);
 
   const LoadedSystem& system_;

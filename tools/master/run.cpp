@@ -229,7 +229,10 @@ RunReport runSystem(const RunOptions& options, const RunHooks& hooks) {
   master.terminate();
   report.steps = master.currentStep();
   report.reachedTime = master.currentTime();
-  if (master.endedBy()) report.endedBy = master.endedBy()->component;
+  if (master.endedBy()) {
+    report.endedBy = master.endedBy()->component;
+    report.endedAfterStep = master.endedBy()->afterStep;
+  }
   report.rows = csv ? csv->rows() : 0;
   report.loopStatistics = master.loopStatistics();
   report.fmuWarnings = *warnings;

@@ -79,6 +79,7 @@ struct RunReport {
   bool interrupted = false;
   // The component that ended the simulation before the stop time (fmi2Terminated), if any.
   std::optional<std::string> endedBy;
+  bool endedAfterStep = false;  // FMI 3.0 terminateSimulation: after the step, not by discarding it
   std::size_t loops = 0;  // algebraic loops in the system
   LoopStatistics loopStatistics;
   std::size_t fmuWarnings = 0;  // messages the FMUs logged with fmi2Warning

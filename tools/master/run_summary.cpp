@@ -34,7 +34,9 @@ std::string formatRunSummary(const RunReport& r) {
                         std::string(toString(r.algorithm)));
   if (r.endedBy) {
     line("ended", "at " + formatSeconds(r.reachedTime) + " of " + formatSeconds(r.stopTime) + ": component '" +
-                      *r.endedBy + "' discarded its step and asked to end the simulation (fmi2Terminated)");
+                      *r.endedBy +
+                      (r.endedAfterStep ? "' asked to end the simulation after its step (terminateSimulation)"
+                                        : "' discarded its step and asked to end the simulation (fmi2Terminated)"));
   }
   if (r.interrupted) {
     line("interrupted", "at " + formatSeconds(r.reachedTime) + " of " +

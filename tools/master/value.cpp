@@ -115,8 +115,8 @@ Value startValue(const md::ScalarVariable& variable) {
   }
 }
 
-Value readValue(importer::Fmi2Instance& instance, const md::ScalarVariable& variable) {
-  const fmi2ValueReference reference = variable.valueReference;
+Value readValue(importer::FmuInstance& instance, const md::ScalarVariable& variable) {
+  const std::uint32_t reference = variable.valueReference;
   switch (variable.type) {
     case md::VariableType::Real:
       return instance.getReal(reference);
@@ -131,14 +131,14 @@ Value readValue(importer::Fmi2Instance& instance, const md::ScalarVariable& vari
   return 0.0;
 }
 
-void writeValue(importer::Fmi2Instance& instance, const md::ScalarVariable& variable, const Value& value) {
+void writeValue(importer::FmuInstance& instance, const md::ScalarVariable& variable, const Value& value) {
   if (!holdsType(value, variable.type)) {
     throw Error(ErrorCode::InvalidArgument, "value " + describeValue(value) +
                                                 " does not fit variable '" + variable.name +
                                                 "' of type " +
                                                 std::string(md::toString(variable.type)));
   }
-  const fmi2ValueReference reference = variable.valueReference;
+  const std::uint32_t reference = variable.valueReference;
   std::visit(
       [&](const auto& held) {
         using T = std::decay_t<decltype(held)>;

@@ -7,7 +7,7 @@
 #include <variant>
 
 #include "modelDescription/model_description.hpp"
-#include "tools/importer/fmi2_instance.hpp"
+#include "tools/importer/fmu_instance.hpp"
 #include "tools/ssp/system_structure.hpp"
 
 namespace flexarm::master {
@@ -35,8 +35,8 @@ Value parameterValue(const ssp::ParameterValue& parameter, const md::ScalarVaria
 Value startValue(const md::ScalarVariable& variable);
 
 // fmi2GetXXX / fmi2SetXXX of one variable by its type and value reference.
-Value readValue(importer::Fmi2Instance& instance, const md::ScalarVariable& variable);
-void writeValue(importer::Fmi2Instance& instance, const md::ScalarVariable& variable, const Value& value);
+Value readValue(importer::FmuInstance& instance, const md::ScalarVariable& variable);
+void writeValue(importer::FmuInstance& instance, const md::ScalarVariable& variable, const Value& value);
 
 // CSV text: Real in the shortest form that reads back exactly, Integer in decimal, Boolean 1 or 0, String as is (the CSV
 // writer quotes it).
