@@ -127,11 +127,12 @@ TEST_F(FlexarmExecutableTest, MalformedXmlIsOneLine) {
 
 TEST_F(FlexarmExecutableTest, FmiVersionsOtherThanTwoAreOneLine) {
   expectOneLineError({"run", systemOf(dataFmu("dahlquist_fmi1"))}, "1.0");
+  // FMI 3.0 is run (reference_fmus3_test); one the master cannot run is refused in one line.
   const std::string fmi3 =
       "<?xml version=\"1.0\"?><fmiModelDescription fmiVersion=\"3.0\" modelName=\"m\" "
-      "instantiationToken=\"{x}\"><CoSimulation modelIdentifier=\"m\"/></fmiModelDescription>";
+      "instantiationToken=\"{x}\"><ModelExchange modelIdentifier=\"m\"/><ModelVariables/></fmiModelDescription>";
   expectOneLineError({"run", systemOf(fmuWithDescription("fmi3.fmu", fmi3))},
-                     "FMI version 3.0 is not supported");
+                     "is an FMI 3.0 FMU of Model Exchange only");
 }
 
 TEST_F(FlexarmExecutableTest, AMissingBinaryOrFunctionIsOneLineNamingIt) {

@@ -9,7 +9,7 @@
 namespace flexarm::md {
 namespace {
 
-const char* kDescription = R"(<?xml version="1.0" encoding="UTF-8"?>
+const char* kDescription = R"xml(<?xml version="1.0" encoding="UTF-8"?>
 <fmiModelDescription fmiVersion="3.0" modelName="Arrays" instantiationToken="{token}">
   <CoSimulation modelIdentifier="Arrays" hasEventMode="true" fixedInternalStepSize="1e-3"
                 canHandleVariableCommunicationStepSize="true"/>
@@ -31,7 +31,7 @@ const char* kDescription = R"(<?xml version="1.0" encoding="UTF-8"?>
     <Output valueReference="6"/>
     <ContinuousStateDerivative valueReference="5" dependencies=""/>
   </ModelStructure>
-</fmiModelDescription>)";
+</fmiModelDescription>)xml";
 
 TEST(Fmi3Parser, readsArraysStructuralParametersAndTheirTypesAsWritten) {
   const Fmi3ModelDescription d = parseFmi3ModelDescription(kDescription);

@@ -11,7 +11,7 @@
 namespace flexarm::importer {
 namespace {
 
-const char* kDescription = R"(<fmiModelDescription fmiVersion="3.0" modelName="M" instantiationToken="{t}">
+const char* kDescription = R"xml(<fmiModelDescription fmiVersion="3.0" modelName="M" instantiationToken="{t}">
   <CoSimulation modelIdentifier="M" canBeInstantiatedOnlyOncePerProcess="true"/>
   <ModelVariables>
     <UInt64 name="n" valueReference="1" causality="structuralParameter" variability="fixed" start="2"/>
@@ -23,7 +23,7 @@ const char* kDescription = R"(<fmiModelDescription fmiVersion="3.0" modelName="M
     <Int16 name="y" valueReference="5" causality="output"/>
   </ModelVariables>
   <ModelStructure><Output valueReference="5" dependencies="4"/></ModelStructure>
-</fmiModelDescription>)";
+</fmiModelDescription>)xml";
 
 TEST(Fmi3ScalarView, namesEveryArrayElementRowMajorAndLeavesBinaryOut) {
   const Fmi3ScalarView view = makeScalarView(md::parseFmi3ModelDescription(kDescription));
