@@ -25,7 +25,9 @@
 #include "tools/importer/archive.hpp"
 #include "tools/importer/temporary_folder.hpp"
 #include "tools/master/fmu_info.hpp"
+#include "tools/master/assignment.hpp"
 #include "tools/master/loaded_system.hpp"
+#include "tools/master/master.hpp"
 #include "tools/master/pack.hpp"
 #include "tools/master/run.hpp"
 
@@ -255,6 +257,27 @@ TEST_F(ReferenceFmu3Run, StateSpaceArraysAreCarriedElementByElement) {
   }
   // The solver, not the round-off, separates this from exp(1) at t = 1: (1.001)^1000 = 2.71692.
   EXPECT_NEAR(y1.back(), 2.7169239322355936, 1e-12);
+}
+
+TEST_F(ReferenceFmu3Run, AStudysRestartResetsTheFmi3InstanceAndRunsTheNextCase) {
+  // Master::restart calls fmi3Reset and initialises again: the second case, u[1] = 2, gives twice
+  // the first's y[1] = (1 + dt)^1000 at t = 1 (dt = 1e-3), as a fresh run would.
+  const LoadedSystem system = loadSystem(
+      SsdBuilder().component("s", reference3("StateSpace")).experiment(0, 1, 0.1).writeTo(folder_.path() / "ss.ssd"));
+  MasterSettings settings;
+  settings.stopTime = 1.0;
+  settings.stepSize = 0.1;
+  Master master(system, settings);
+  const VariableRef y1 = system.resolve("s.y[1]");
+  master.initialize();
+  while (!master.finished()) master.advance();
+  const double first = std::get<double>(master.read(y1));
+  master.restart({parseAssignment(system, "s.u[1]=2")});
+  while (!master.finished()) master.advance();
+  const double second = std::get<double>(master.read(y1));
+  EXPECT_NEAR(first, std::pow(1.001, 1000.0), 1e-12);
+  EXPECT_EQ(second, 2.0 * first);  // doubling is exact in binary floating point
+  EXPECT_EQ(master.resetsRefused(), 0u);
 }
 
 TEST_F(ReferenceFmu3Run, Fmi2AndFmi3DahlquistRunSideBySideAndFeedEachOthersFeedthrough) {

@@ -154,7 +154,7 @@ struct FmuPackage::Unpacked {
     resourceUri = fileUriFromPath(folder.path() / "resources") + "/";
     std::error_code ignored;
     if (std::filesystem::is_directory(folder.path() / "resources", ignored))
-      resourcePath = (folder.path() / "resources").string() + std::string(1, std::filesystem::path::preferred_separator);
+      resourcePath = (folder.path() / "resources" / "").string();  // "" appends the trailing separator
   }
 
   TemporaryFolder folder;
