@@ -12,12 +12,15 @@
 
 namespace flexarm::md {
 namespace {
-
 using xml::Attributes;
 using xml::childElements;
 using xml::fail;
 using xml::isElement;
 using xml::nameOf;
+
+// A namespace of its own: the unity builds (the cross builds) compile this file in one unit with
+// parser.cpp, whose FMI 2.0 helpers have the same names.
+namespace fmi3_reading {
 
 const xmlNode* rootOf(const xml::DocPtr& doc) {
   const xmlNode* root = xmlDocGetRootElement(doc.get());
@@ -196,11 +199,12 @@ void readRoot(const xmlNode* root, Fmi3ModelDescription& d) {
   d.variableNamingConvention = a.enumeration("variableNamingConvention", NamingConvention::Flat);
 }
 
+}  // namespace fmi3_reading
 }  // namespace
 
 std::string readFmiVersion(const std::string& xmlText) {
   const xml::DocPtr doc = xml::readHardened(xmlText, "modelDescription.xml");
-  const xmlNode* root = rootOf(doc);
+  const xmlNode* root = fmi3_reading::rootOf(doc);
   const std::optional<std::string> version = Attributes(root).optional("fmiVersion");
   if (!version) fail(root, "<fmiModelDescription> is missing the required attribute fmiVersion");
   return std::string(trimXmlSpace(*version));
@@ -208,22 +212,22 @@ std::string readFmiVersion(const std::string& xmlText) {
 
 Fmi3ModelDescription parseFmi3ModelDescription(const std::string& xmlText) {
   const xml::DocPtr doc = xml::readHardened(xmlText, "modelDescription.xml");
-  const xmlNode* root = rootOf(doc);
+  const xmlNode* root = fmi3_reading::rootOf(doc);
   Fmi3ModelDescription d;
   d.fmiVersion = Attributes(root).required("fmiVersion");
   if (d.fmiVersion != "3.0") fail(root, "FMI version " + d.fmiVersion + " is not 3.0");
-  readRoot(root, d);
+  fmi3_reading::readRoot(root, d);
   bool sawModelVariables = false;
   for (const xmlNode* c : childElements(root)) {
     if (isElement(c, "ModelExchange")) {
       d.modelExchange = ModelExchangeInterface{Attributes(c).required("modelIdentifier")};
     } else if (isElement(c, "CoSimulation")) {
-      d.coSimulation = readCoSimulation(c);
+      d.coSimulation = fmi3_reading::readCoSimulation(c);
     } else if (isElement(c, "ScheduledExecution")) {
       d.scheduledExecution = ModelExchangeInterface{Attributes(c).required("modelIdentifier")};
     } else if (isElement(c, "UnitDefinitions")) {
       for (const xmlNode* u : childElements(c))
-        if (isElement(u, "Unit")) d.units.push_back(readUnit(u));
+        if (isElement(u, "Unit")) d.units.push_back(fmi3_reading::readUnit(u));
     } else if (isElement(c, "LogCategories")) {
       for (const xmlNode* category : childElements(c))
         if (isElement(category, "Category")) {
@@ -239,16 +243,16 @@ Fmi3ModelDescription parseFmi3ModelDescription(const std::string& xmlText) {
       for (const xmlNode* v : childElements(c)) {
         const std::optional<Fmi3Type> type = fmi3TypeFromElement(nameOf(v));
         if (!type) fail(v, "<" + nameOf(v) + "> is not a variable type of FMI 3.0 (Float64, Int32, Boolean, ...)");
-        d.modelVariables.push_back(readVariable(v, *type));
+        d.modelVariables.push_back(fmi3_reading::readVariable(v, *type));
       }
     } else if (isElement(c, "ModelStructure")) {
       for (const xmlNode* u : childElements(c)) {
-        if (isElement(u, "Output")) d.modelStructure.outputs.push_back(readUnknown(u));
+        if (isElement(u, "Output")) d.modelStructure.outputs.push_back(fmi3_reading::readUnknown(u));
         if (isElement(u, "ContinuousStateDerivative"))
-          d.modelStructure.continuousStateDerivatives.push_back(readUnknown(u));
-        if (isElement(u, "ClockedState")) d.modelStructure.clockedStates.push_back(readUnknown(u));
-        if (isElement(u, "InitialUnknown")) d.modelStructure.initialUnknowns.push_back(readUnknown(u));
-        if (isElement(u, "EventIndicator")) d.modelStructure.eventIndicators.push_back(readUnknown(u));
+          d.modelStructure.continuousStateDerivatives.push_back(fmi3_reading::readUnknown(u));
+        if (isElement(u, "ClockedState")) d.modelStructure.clockedStates.push_back(fmi3_reading::readUnknown(u));
+        if (isElement(u, "InitialUnknown")) d.modelStructure.initialUnknowns.push_back(fmi3_reading::readUnknown(u));
+        if (isElement(u, "EventIndicator")) d.modelStructure.eventIndicators.push_back(fmi3_reading::readUnknown(u));
       }
     }
     // TypeDefinitions, Annotations and anything else are ignored.

@@ -6,6 +6,7 @@
 
 #include "common/error.hpp"
 #include "tools/importer/fmi2_status.hpp"
+#include "tools/importer/value_count.hpp"
 
 namespace flexarm::importer {
 namespace {
@@ -90,20 +91,6 @@ struct InstanceCore {
 };
 
 }  // namespace detail
-
-namespace {
-
-void requireSameSize(std::size_t references, std::size_t values, const char* function,
-                     const std::string& instance) {
-  if (references != values) {
-    throw Error(ErrorCode::InvalidArgument,
-                std::string(function) + " for instance '" + instance + "': " +
-                    std::to_string(references) + " value references but " +
-                    std::to_string(values) + " values");
-  }
-}
-
-}  // namespace
 
 // ---- FmuState ----
 

@@ -11,7 +11,10 @@
 #include "modelDescription/lexical.hpp"
 
 namespace flexarm::importer {
-namespace {
+// A named namespace, not an anonymous one: Fmi3CoSimulation::Columns holds these types, and a
+// class with linkage may not hold types of an anonymous namespace where this file is compiled as
+// part of a larger unit (the cross builds are unity builds).
+namespace fmi3_columns {
 
 // A contiguous buffer of T; bool gets its own, as std::vector<bool> has no data().
 template <typename T>
@@ -71,6 +74,12 @@ struct Column<std::string> {
   std::vector<fmi3ValueReference> batchReferences;
   std::vector<std::string> batchValues;
 };
+
+}  // namespace fmi3_columns
+
+using fmi3_columns::Column;
+
+namespace {
 
 constexpr std::uint8_t columnOf(md::Fmi3Type type) {
   switch (type) {

@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "common/error.hpp"
+#include "tools/importer/value_count.hpp"
 
 namespace flexarm::importer {
 
@@ -58,13 +59,6 @@ void ignoreIntermediateUpdate(fmi3InstanceEnvironment, fmi3Float64, fmi3Boolean,
                               fmi3Boolean, fmi3Boolean* earlyReturnRequested, fmi3Float64* earlyReturnTime) {
   if (earlyReturnRequested != nullptr) *earlyReturnRequested = fmi3False;
   if (earlyReturnTime != nullptr) *earlyReturnTime = 0.0;
-}
-
-void requireSameSize(std::size_t references, std::size_t values, const char* function, const std::string& instance) {
-  if (references != values)
-    throw Error(ErrorCode::InvalidArgument, std::string(function) + " for instance '" + instance + "': " +
-                                                std::to_string(references) + " value references but " +
-                                                std::to_string(values) + " values");
 }
 
 }  // namespace
