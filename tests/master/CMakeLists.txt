@@ -55,6 +55,14 @@ flexarm_add_master_test(flexarm_executable_test FMUS EXECUTABLE LIBS flexarm_mod
   SOURCES ${PROJECT_SOURCE_DIR}/tests/tools/zip_builder.cpp)
 add_dependencies(flexarm_executable_test flexarm_scenario_packages)  # runs the shipped .ssp
 
+# SSP 1.0 constructs other tools write (nested systems, mappings, units, transformations,
+# dictionaries), from the hand-written systems of tests/data/ssp; the Feedthrough Reference FMU
+# where ../shared has it.
+flexarm_add_master_test(ssp_constructs_test FMUS SOURCES ${PROJECT_SOURCE_DIR}/tests/tools/zip_builder.cpp)
+target_compile_definitions(ssp_constructs_test PRIVATE
+  "FLEXARM_TEST_DATA_SOURCE_DIR=\"${FLEXARM_TEST_DATA_SOURCE_DIR}\""
+  "FLEXARM_REFERENCE_FMU_DIR=\"${PROJECT_SOURCE_DIR}/../shared/reference-fmus/2.0\"")
+
 # The Modelica Association's Reference FMUs, run where they are (../shared/reference-fmus/2.0; the
 # tests skip with a message when the folder is absent).
 flexarm_add_master_test(reference_fmus_test)

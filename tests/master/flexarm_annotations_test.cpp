@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include "common/error.hpp"
 
 namespace flexarm::master {
@@ -100,6 +102,46 @@ TEST(FlexarmAnnotations, AForeignElementInsideAFlexarmAnnotationIsRefused) {
   const std::string wrong = R"(<ssd:Annotations><ssc:Annotation type="org.flexarm.component">
       <Settings stepMultiple="2"/></ssc:Annotation></ssd:Annotations>)";
   EXPECT_NE(errorOf(ssd(wrong, "")).find("expected Settings in namespace 'urn:flexarm'"),
+            std::string::npos);
+}
+
+// A system whose annotation names its components' step multiples, with a nested system that
+// names one of its own and a component of the old form inside it.
+std::string systemWithAnnotations(const std::string& rootSettings, const std::string& innerSettings) {
+  return R"(<?xml version="1.0"?>
+<ssd:SystemStructureDescription xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription"
+    xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon" version="1.0" name="x">
+  <ssd:System name="s"><ssd:Elements>
+    <ssd:Component name="fast" source="a.fmu"/>
+    <ssd:System name="sub"><ssd:Elements>
+      <ssd:Component name="slow" source="b.fmu"/>
+      <ssd:Component name="old" source="c.fmu">)" + componentSettings("stepMultiple=\"3\"") + R"(</ssd:Component>
+    </ssd:Elements><ssd:Annotations><ssc:Annotation type="org.flexarm.system">)" + innerSettings +
+         R"(</ssc:Annotation></ssd:Annotations></ssd:System>
+  </ssd:Elements><ssd:Annotations><ssc:Annotation type="org.openmodelica"><x/></ssc:Annotation>
+  <ssc:Annotation type="org.flexarm.system">)" + rootSettings + R"(</ssc:Annotation></ssd:Annotations></ssd:System>
+</ssd:SystemStructureDescription>)";
+}
+
+std::string keyed(const std::string& component, const std::string& multiple) {
+  return "<flexarm:Settings xmlns:flexarm=\"urn:flexarm\" component=\"" + component +
+         "\" stepMultiple=\"" + multiple + "\"/>";
+}
+
+TEST(FlexarmAnnotations, ASystemNamesTheStepMultiplesOfItsComponentsByPath) {
+  const auto a = parseFlexarmAnnotations(
+      systemWithAnnotations(keyed("fast", "2"), keyed("slow", "5")), "sys.ssd");
+  EXPECT_EQ(a.stepMultiples, (std::map<std::string, int, std::less<>>{{"fast", 2}, {"sub.slow", 5}, {"sub.old", 3}}));
+  // A name relative to the system may reach into a nested one.
+  const auto b = parseFlexarmAnnotations(systemWithAnnotations(keyed("sub.slow", "4"), ""), "sys.ssd");
+  EXPECT_EQ(b.stepMultiples.at("sub.slow"), 4);
+}
+
+TEST(FlexarmAnnotations, TwoDifferentStepMultiplesForOneComponentAreRefused) {
+  EXPECT_NE(errorOf(systemWithAnnotations(keyed("sub.old", "7"), "")).find("component 'sub.old' has two step multiples, 3 and 7"),
+            std::string::npos);
+  EXPECT_NE(errorOf(systemWithAnnotations("<flexarm:Settings xmlns:flexarm=\"urn:flexarm\" stepMultiple=\"2\"/>", ""))
+                .find("org.flexarm.system needs the attribute 'component'"),
             std::string::npos);
 }
 

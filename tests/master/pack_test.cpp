@@ -16,6 +16,31 @@ namespace {
 
 using namespace flexarm::master::testing;
 
+// The structure without the file-and-line texts of its stages and bindings (the packed .ssd has
+// other line numbers: libxml2 writes each start tag on one line, the component annotations move)
+// and with the sources of `other`: what must be the same after packing.
+ssp::SystemStructure comparable(ssp::SystemStructure structure, const ssp::SystemStructure& other) {
+  for (ssp::Connection& connection : structure.connections) {
+    for (ssp::ValueStep& step : connection.path) step.what.clear();
+  }
+  for (std::size_t i = 0; i < structure.components.size() && i < other.components.size(); ++i) {
+    ssp::Component& component = structure.components[i];
+    component.sourceText = other.components[i].sourceText;
+    component.source = other.components[i].source;
+    for (ssp::ParameterBinding& binding : component.parameterBindings) {
+      binding.origin.clear();
+      binding.sourceText.clear();
+      binding.source.clear();
+      for (ssp::ParameterValue& value : binding.values) {
+        for (ssp::ValueStep& step : value.path) step.what.clear();
+      }
+    }
+  }
+  structure.file = other.file;
+  structure.sources = other.sources;
+  return structure;
+}
+
 class PackTest : public ::testing::Test {
  protected:
   fs::path path(const std::string& name) const { return folder_.path() / name; }
@@ -114,14 +139,9 @@ TEST_F(PackTest, TheFlexarmAnnotationsAndEverythingElseOfTheSsdAreKept) {
   EXPECT_EQ(after.stepMultiples.at("g"), 4);
   EXPECT_EQ(after.stepSize, 0.25);
   EXPECT_EQ(after.algorithm, Algorithm::Jacobi);
-  ssp::SystemStructure original = ssp::readSystemStructure(ssd);
+  const ssp::SystemStructure original = ssp::readSystemStructure(ssd);
   const ssp::SystemStructure packed = ssp::readSystemStructure(root / "SystemStructure.ssd", {}, root);
-  for (std::size_t i = 0; i < original.components.size(); ++i) {
-    original.components[i].sourceText = packed.components[i].sourceText;
-    original.components[i].source = packed.components[i].source;
-  }
-  original.file = packed.file;
-  EXPECT_EQ(packed, original);
+  EXPECT_EQ(comparable(packed, packed), comparable(original, packed));
 }
 
 TEST_F(PackTest, FileNamesBecomePortableEntryNames) {

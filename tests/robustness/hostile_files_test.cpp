@@ -271,9 +271,9 @@ class HostileSystemsTest : public HostileFilesTest {
     return "<ssd:Connector name=\"" + name + "\" kind=\"" + kind + "\"/>";
   }
   static std::string connection(const std::string& a, const std::string& y, const std::string& b,
-                                const std::string& u) {
+                                const std::string& u, const std::string& attributes = "") {
     return "<ssd:Connection startElement=\"" + a + "\" startConnector=\"" + y + "\" endElement=\"" + b +
-           "\" endConnector=\"" + u + "\"/>";
+           "\" endConnector=\"" + u + "\"" + attributes + "/>";
   }
 };
 
@@ -281,10 +281,13 @@ TEST_F(HostileSystemsTest, AnAlgebraicCycleIsOneLineWithoutLoopSolvingAndSolvedE
   // The plant's end-point acceleration depends directly on its torque: feeding it back is an
   // algebraic loop. Refused in one line when loop solving is off; with it, the arm at rest has the
   // exact fixed point torque = 0 (a = g tau has only tau = 0 for any gain g != 1), which the
-  // iteration finds at once, so the run completes and its summary names the loop.
+  // iteration finds at once, so the run completes and its summary names the loop. An
+  // acceleration (m/s2) into a torque (N.m) has no unit conversion: the connection says so
+  // (SSP 1.0 section 5.3.2), else the loader refuses the units as incompatible.
   const fs::path loop = system("loop.ssd",
                                plant(connector("tipAcceleration", "output") + connector("torque", "input")),
-                               connection("plant", "tipAcceleration", "plant", "torque"));
+                               connection("plant", "tipAcceleration", "plant", "torque",
+                                          " suppressUnitConversion=\"true\""));
   expectCleanRefusal({"run", loop.string(), "--no-loop-solving"}, "algebraic loop", "loop.csv");
   const ProcessResult solved = flexarm({"run", loop.string()});
   EXPECT_EQ(solved.exitStatus, 0) << solved.standardError;

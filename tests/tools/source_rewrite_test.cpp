@@ -35,6 +35,23 @@ std::size_t count(const std::string& text, const std::string& part) {
 const SourceReplacements kPackaged{{"fmus/flexible%20arm.fmu", "resources/flexible_arm.fmu"},
                                    {"/opt/fmus/lqr.fmu", "resources/lqr.fmu"}};
 
+// The structure without the file-and-line texts of its stages and bindings: libxml2 writes each
+// start tag on one line, so the lines of a rewritten .ssd differ from the original's.
+SystemStructure withoutLines(SystemStructure structure) {
+  for (Connection& connection : structure.connections) {
+    for (ValueStep& step : connection.path) step.what.clear();
+  }
+  for (Component& component : structure.components) {
+    for (ParameterBinding& binding : component.parameterBindings) {
+      binding.origin.clear();
+      for (ParameterValue& value : binding.values) {
+        for (ValueStep& step : value.path) step.what.clear();
+      }
+    }
+  }
+  return structure;
+}
+
 TEST(SourceRewrite, ComponentSourcesChangeAndTheSystemReadsAsBefore) {
   const std::string rewritten = rewriteSources(kExample, kPackaged);
   const SystemStructure before = readSystemStructure(kExample);
@@ -49,7 +66,13 @@ TEST(SourceRewrite, ComponentSourcesChangeAndTheSystemReadsAsBefore) {
     expected.components[i].sourceText = after.components[i].sourceText;
     expected.components[i].source = after.components[i].source;
   }
-  EXPECT_EQ(after, expected);
+  ASSERT_EQ(after.sources.size(), expected.sources.size());
+  for (std::size_t i = 0; i < expected.sources.size(); ++i) {
+    EXPECT_EQ(after.sources[i].owner, expected.sources[i].owner);
+    expected.sources[i].text = after.sources[i].text;
+    expected.sources[i].file = after.sources[i].file;
+  }
+  EXPECT_EQ(withoutLines(after), withoutLines(expected));
 }
 
 TEST(SourceRewrite, CommentsGeometryAndAnnotationsAreKept) {

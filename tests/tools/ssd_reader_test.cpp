@@ -88,12 +88,19 @@ TEST(SsdReader, exampleConnectorsHaveKindsTypesAndUnits) {
 
 TEST(SsdReader, exampleConnectionsKeepEmptyElementsForTheSystem) {
   const SystemStructure s = readSystemStructure(kExample);
-  const std::vector<Connection> expected = {
+  const std::vector<std::pair<ConnectionEnd, ConnectionEnd>> expected = {
       {{"plant", "hubAngle"}, {"controller", "measuredAngle"}},
       {{"controller", "torque"}, {"plant", "torque"}},
       {{"", "setpoint"}, {"controller", "reference"}},
       {{"plant", "hubAngle"}, {"", "angle"}}};
-  EXPECT_EQ(s.connections, expected);
+  std::vector<std::pair<ConnectionEnd, ConnectionEnd>> ends;
+  for (const Connection& connection : s.connections) {
+    ends.emplace_back(connection.start, connection.end);
+    // A connection within one system has one stage, without a transformation.
+    ASSERT_EQ(connection.path.size(), 1u) << toString(connection);
+    EXPECT_FALSE(connection.path[0].transformation);
+  }
+  EXPECT_EQ(ends, expected);
 }
 
 TEST(SsdReader, exampleParameterBindingHasValuesOfAllFourTypes) {
@@ -174,53 +181,89 @@ TEST(SsdReader, unknownConnectorKindListsTheAllowedOnes) {
       << message;
 }
 
-TEST(SsdReader, unsupportedFeaturesAreNamed) {
-  EXPECT_NE(readingError(ssd("<ssd:Elements><ssd:System name='inner'/></ssd:Elements>"),
-                         ErrorCode::Unsupported)
-                .find("nested system 'inner' is not supported"),
-            std::string::npos);
-  const auto bindingError = [](const std::string& attributes) {
-    return readingError(ssd("<ssd:Elements>" +
-                            component("a", "<ssd:ParameterBindings><ssd:ParameterBinding " + attributes +
-                                               "/></ssd:ParameterBindings>") +
-                            "</ssd:Elements>"),
-                        ErrorCode::Unsupported);
+TEST(SsdReader, unsupportedFeaturesAreRefusedNamingTheConstructAndTheLine) {
+  // Each refusal is one line: the file, the element's line, and the construct.
+  const auto refused = [](const std::string& body, const std::string& construct) {
+    const std::string message = readingError(ssd(body), ErrorCode::Unsupported);
+    EXPECT_NE(message.find("/work/systems/test.ssd: line "), std::string::npos) << message;
+    EXPECT_NE(message.find(construct), std::string::npos) << message;
+    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
   };
-  EXPECT_NE(bindingError("source='values.ssv' sourceBase='component'")
-                .find("ssd:ParameterBinding sourceBase='component' is not supported"),
-            std::string::npos);
-  EXPECT_NE(bindingError("type='application/x-cdf' source='values.cdf'")
-                .find("ssd:ParameterBinding has type 'application/x-cdf'"),
-            std::string::npos);
-  EXPECT_NE(readingError(ssd("<ssd:Elements>" +
-                             component("a", "<ssd:Connectors><ssd:Connector name='p' "
-                                            "kind='inout'/></ssd:Connectors>") +
-                             "</ssd:Elements>"),
-                         ErrorCode::Unsupported)
-                .find("connector 'p' has kind 'inout'"),
-            std::string::npos);
-  EXPECT_NE(readingError(ssd("<ssd:Elements><ssd:Component name='a' source='a.ssp' "
-                             "type='application/x-ssp-package'/></ssd:Elements>"),
-                         ErrorCode::Unsupported)
-                .find("only application/x-fmu-sharedlibrary"),
-            std::string::npos);
-  EXPECT_NE(readingError(ssd("<ssd:Elements><ssd:Component name='a' "
-                             "source='http://example.com/a.fmu'/></ssd:Elements>"),
-                         ErrorCode::Unsupported)
-                .find("only local files are supported"),
-            std::string::npos);
+  const auto binding = [](const std::string& attributes) {
+    return "<ssd:Elements>" +
+           component("a", "<ssd:ParameterBindings><ssd:ParameterBinding " + attributes +
+                              "/></ssd:ParameterBindings>") +
+           "</ssd:Elements>";
+  };
+  refused(binding("type='application/x-cdf' source='values.cdf'"),
+          "ssd:ParameterBinding has type 'application/x-cdf'");
+  refused("<ssd:ParameterBindings><ssd:ParameterBinding source='v.ssv' sourceBase='component'/>"
+          "</ssd:ParameterBindings>",
+          "has sourceBase='component', but it belongs to a system");
+  refused("<ssd:Elements>" +
+              component("a", "<ssd:Connectors><ssd:Connector name='p' kind='inout'/></ssd:Connectors>") +
+              "</ssd:Elements>",
+          "connector 'p' has kind 'inout'");
+  refused("<ssd:Elements>" +
+              component("a", "<ssd:Connectors><ssd:Connector name='p' kind='input'><ssc:Binary/>"
+                             "</ssd:Connector></ssd:Connectors>") +
+              "</ssd:Elements>",
+          "connector 'p' has type ssc:Binary");
+  refused("<ssd:Elements><ssd:Component name='a' source='a.ssp' type='application/x-ssp-package'/>"
+          "</ssd:Elements>",
+          "component 'a' has type 'application/x-ssp-package'; only application/x-fmu-sharedlibrary");
+  refused("<ssd:Elements><ssd:Component name='a' source='a.ssd' type='application/x-ssp-definition'/>"
+          "</ssd:Elements>",
+          "component 'a' has type 'application/x-ssp-definition'");
+  refused("<ssd:Elements><ssd:Component name='a' source='a.fmu' implementation='ModelExchange'/>"
+          "</ssd:Elements>",
+          "component 'a' asks for implementation='ModelExchange'");
+  refused("<ssd:Elements><ssd:Component name='a' source='http://example.com/a.fmu'/></ssd:Elements>",
+          "only local files are supported");
+  refused("<ssd:SignalDictionaries><ssd:SignalDictionary name='bus' type='application/x-dbc' "
+          "source='bus.dbc'/></ssd:SignalDictionaries>",
+          "ssd:SignalDictionary 'bus' has type 'application/x-dbc'");
 }
 
-TEST(SsdReader, connectionTransformationIsRefused) {
+TEST(SsdReader, aNestedComponentIsNamedByItsPath) {
+  const SystemStructure s = parseSystemStructure(
+      ssd("<ssd:Elements><ssd:System name='outer'><ssd:Elements><ssd:System name='inner'>"
+          "<ssd:Elements>" + component("c") + "</ssd:Elements></ssd:System></ssd:Elements>"
+          "</ssd:System>" + component("d") + "</ssd:Elements>"),
+      "/work/systems/test.ssd");
+  ASSERT_EQ(s.components.size(), 2u);
+  EXPECT_EQ(s.components[0].name, "outer.inner.c");
+  EXPECT_EQ(s.components[0].source, "/work/systems/c.fmu");
+  EXPECT_EQ(s.components[1].name, "d");
+}
+
+TEST(SsdReader, aConnectionKeepsItsTransformationInItsStage) {
   const std::string body =
       "<ssd:Elements>" +
       component("a", "<ssd:Connectors><ssd:Connector name='y' kind='output'/></ssd:Connectors>") +
       component("b", "<ssd:Connectors><ssd:Connector name='u' kind='input'/></ssd:Connectors>") +
       "</ssd:Elements><ssd:Connections><ssd:Connection startElement='a' startConnector='y' "
-      "endElement='b' endConnector='u'><ssc:LinearTransformation factor='2'/></ssd:Connection>"
-      "</ssd:Connections>";
-  EXPECT_NE(readingError(ssd(body), ErrorCode::Unsupported)
-                .find("connection 'a.y -> b.u' has ssc:LinearTransformation"),
+      "endElement='b' endConnector='u' suppressUnitConversion='true'>"
+      "<ssc:LinearTransformation factor='2' offset='-1.5'/></ssd:Connection></ssd:Connections>";
+  const SystemStructure s = parseSystemStructure(ssd(body), "/work/systems/test.ssd");
+  ASSERT_EQ(s.connections.size(), 1u);
+  ASSERT_EQ(s.connections[0].path.size(), 1u);
+  const ValueStep& step = s.connections[0].path[0];
+  EXPECT_TRUE(step.suppressUnitConversion);
+  ASSERT_TRUE(step.transformation);
+  EXPECT_EQ(std::get<LinearTransformation>(*step.transformation), (LinearTransformation{2.0, -1.5}));
+  EXPECT_NE(step.what.find("test.ssd: line 7: connection 'a.y -> b.u'"), std::string::npos) << step.what;
+}
+
+TEST(SsdReader, twoTransformationsOnOneConnectionAreRefused) {
+  const std::string body =
+      "<ssd:Elements>" +
+      component("a", "<ssd:Connectors><ssd:Connector name='y' kind='output'/></ssd:Connectors>") +
+      component("b", "<ssd:Connectors><ssd:Connector name='u' kind='input'/></ssd:Connectors>") +
+      "</ssd:Elements><ssd:Connections><ssd:Connection startElement='a' startConnector='y' "
+      "endElement='b' endConnector='u'><ssc:LinearTransformation/><ssc:LinearTransformation/>"
+      "</ssd:Connection></ssd:Connections>";
+  EXPECT_NE(readingError(ssd(body), ErrorCode::Parse).find("has more than one transformation"),
             std::string::npos);
 }
 

@@ -81,9 +81,9 @@ TEST_F(SsvReaderTest, AParameterNeedsExactlyOneSupportedValue) {
                     ErrorCode::Parse)
                 .find("parameter 'k' has more than one value"),
             std::string::npos);
-  EXPECT_NE(failure(parameterSet("<ssv:Parameter name='k'><ssv:Enumeration value='a'/></ssv:Parameter>"),
+  EXPECT_NE(failure(parameterSet("<ssv:Parameter name='k'><ssv:Binary value='00ff'/></ssv:Parameter>"),
                     ErrorCode::Unsupported)
-                .find("parameter 'k' has an ssv:Enumeration value"),
+                .find("parameter 'k' has an ssv:Binary value"),
             std::string::npos);
   EXPECT_NE(failure(parameterSet("<ssv:Parameter name='k'><ssv:Real value='fast'/></ssv:Parameter>"), ErrorCode::Parse)
                 .find("is 'fast'; expected a number"),

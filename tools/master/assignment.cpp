@@ -65,7 +65,9 @@ Assignment parameterAssignment(const LoadedSystem& system, const ssp::ParameterV
   try {
     Assignment assignment;
     assignment.target = settableTarget(system, parameter.name);
-    assignment.value = parameterValue(parameter, system.variable(assignment.target));
+    assignment.value = resolvedParameterValue(
+        parameter, system.components[assignment.target.component].description(),
+        system.variable(assignment.target), system.nameOf(assignment.target));
     return assignment;
   } catch (const Error& error) {
     throw Error(ErrorCode::InvalidArgument, ssvFile.string() + ": parameter '" + parameter.name +

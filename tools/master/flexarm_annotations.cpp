@@ -30,7 +30,7 @@ class AnnotationReader {
           readMove(settings, result);
         }
       } else if (ssp::xml::isElement(child, ssp::kSsdNamespace, "System")) {
-        readSystem(child, result);
+        readSystem(child, "", result);
       }
     }
     return result;
@@ -146,28 +146,39 @@ class AnnotationReader {
     result.move = move;
   }
 
-  void readSystem(const xmlNode* system, FlexarmAnnotations& result) const {
+  // `path` is the system's place in the hierarchy: "" for the root, "outer.inner." below it, so
+  // that a component is named as the flat system names it.
+  void readSystem(const xmlNode* system, const std::string& path, FlexarmAnnotations& result) const {
     for (const xmlNode* elements = system->children; elements != nullptr;
          elements = elements->next) {
       if (!ssp::xml::isElement(elements, ssp::kSsdNamespace, "Elements")) {
         continue;
       }
-      for (const xmlNode* component = elements->children; component != nullptr;
-           component = component->next) {
-        if (!ssp::xml::isElement(component, ssp::kSsdNamespace, "Component")) {
-          continue;
-        }
-        const std::string name = ssp::xml::attribute(component, "name").value_or("");
-        for (const xmlNode* settings : settingsOf(component, kComponentAnnotationType)) {
-          readComponent(settings, name, result);
+      for (const xmlNode* element = elements->children; element != nullptr;
+           element = element->next) {
+        const std::string name = ssp::xml::attribute(element, "name").value_or("");
+        if (ssp::xml::isElement(element, ssp::kSsdNamespace, "Component")) {
+          for (const xmlNode* settings : settingsOf(element, kComponentAnnotationType)) {
+            requireKnownAttributes(settings, {"stepMultiple"});
+            readStepMultiple(settings, path + name, result);
+          }
+        } else if (ssp::xml::isElement(element, ssp::kSsdNamespace, "System")) {
+          readSystem(element, path + name + ".", result);
         }
       }
     }
+    for (const xmlNode* settings : settingsOf(system, kSystemAnnotationType)) {
+      requireKnownAttributes(settings, {"component", "stepMultiple"});
+      const auto component = ssp::xml::attribute(settings, "component");
+      if (!component || component->empty()) {
+        fail(settings, std::string(kSystemAnnotationType) + " needs the attribute 'component'");
+      }
+      readStepMultiple(settings, path + *component, result);
+    }
   }
 
-  void readComponent(const xmlNode* settings, const std::string& component,
-                     FlexarmAnnotations& result) const {
-    requireKnownAttributes(settings, {"stepMultiple"});
+  void readStepMultiple(const xmlNode* settings, const std::string& component,
+                        FlexarmAnnotations& result) const {
     const auto text = ssp::xml::attribute(settings, "stepMultiple");
     if (!text) {
       return;
@@ -178,7 +189,11 @@ class AnnotationReader {
       fail(settings, "component '" + component + "': stepMultiple '" + *text +
                          "' is not a whole number >= 1");
     }
-    result.stepMultiples[component] = value;
+    const auto [known, inserted] = result.stepMultiples.emplace(component, value);
+    if (!inserted && known->second != value) {
+      fail(settings, "component '" + component + "' has two step multiples, " +
+                         std::to_string(known->second) + " and " + std::to_string(value));
+    }
   }
 
   std::filesystem::path file_;

@@ -2,7 +2,21 @@
 // The master's own settings inside an SSP 1.0 .ssd, as SSP annotations (SSP 1.0 section 4.2,
 // ssc:Annotation with a type naming the tool) that every other tool skips:
 //
-//   on a component (multi-rate: it steps every m-th base step)
+//   on a system, keyed by component name (multi-rate: the component steps every m-th base step;
+//   a name relative to the system, so "inner.controller" from the root names component
+//   "controller" of nested system "inner"); one Settings element per component
+//     <ssd:System name="loop">
+//       ...
+//       <ssd:Annotations>
+//         <ssc:Annotation type="org.flexarm.system">
+//           <flexarm:Settings xmlns:flexarm="urn:flexarm" component="controller" stepMultiple="10"/>
+//         </ssc:Annotation>
+//       </ssd:Annotations>
+//     </ssd:System>
+//
+//   or, as earlier versions wrote it and still read, on the component itself (SSP 1.0 allows
+//   it; OMSimulator refuses any annotation on a component, so `flexarm pack` moves it to the
+//   system: package_annotations.hpp)
 //     <ssd:Component name="controller" ...>
 //       <ssd:Annotations>
 //         <ssc:Annotation type="org.flexarm.component">
@@ -35,6 +49,7 @@ namespace flexarm::master {
 
 inline constexpr const char* kFlexarmNamespace = "urn:flexarm";
 inline constexpr const char* kComponentAnnotationType = "org.flexarm.component";
+inline constexpr const char* kSystemAnnotationType = "org.flexarm.system";
 inline constexpr const char* kExperimentAnnotationType = "org.flexarm.experiment";
 // On the DefaultExperiment: a point-to-point move whose figures the run summary reports
 // (tools/metrics/response_metrics.hpp), e.g.
@@ -54,7 +69,7 @@ struct FlexarmAnnotations {
   std::optional<double> stepSize;                         // > 0, finite
   std::optional<double> outputInterval;                   // > 0, finite: a row every this many seconds
   std::optional<Algorithm> algorithm;
-  std::map<std::string, int, std::less<>> stepMultiples;  // component name -> m >= 1
+  std::map<std::string, int, std::less<>> stepMultiples;  // component path -> m >= 1
   std::optional<MoveAnnotation> move;
 };
 

@@ -6,7 +6,9 @@
 #include "common/error.hpp"
 #include "tools/master/system_package.hpp"
 #include "tools/ssp/interface_check.hpp"
+#include "tools/ssp/parameter_mapping.hpp"
 #include "tools/ssp/ssd_reader.hpp"
+#include "tools/ssp/value_resolution.hpp"
 
 namespace flexarm::master {
 namespace {
@@ -42,7 +44,27 @@ std::uint32_t indexOrThrow(const md::ModelDescription& description, const std::s
   return *index;
 }
 
-void resolveConnections(LoadedSystem& system) {
+// An FMU variable as the system sees it: what its connector declares (SSP 1.0 section 4.5.1: a
+// unit, an enumeration type) before what the FMU's description says.
+ssp::VariableEnd endOf(const LoadedSystem& system, const VariableRef& ref) {
+  const md::ScalarVariable& variable = system.variable(ref);
+  ssp::VariableEnd end =
+      ssp::variableEnd(system.components[ref.component].description(), variable, system.nameOf(ref));
+  const ssp::Connector* connector =
+      system.structure.components[ref.component].findConnector(variable.name);
+  if (connector != nullptr && !connector->unit.empty()) {
+    end.unit = connector->unit;
+    end.unitDefinition = connector->unitDefinition;  // else looked up in the FMUs by name
+  }
+  if (connector != nullptr && connector->enumerationDefinition) {
+    end.enumeration = connector->enumerationDefinition;
+  }
+  return end;
+}
+
+// Problems of the connections themselves are prefixed with the .ssd; those of their stages name
+// the file and line of the stage already.
+void resolveConnections(LoadedSystem& system, const std::filesystem::path& ssdFile) {
   for (const ssp::Connection& connection : system.structure.connections) {
     if (connection.start.isSystem() || connection.end.isSystem()) {
       system.systemConnections.push_back(connection);
@@ -57,7 +79,7 @@ void resolveConnections(LoadedSystem& system) {
                                      connection.end.connector, connection.end.element);
     const md::ScalarVariable& source = system.variable(link.source);
     const md::ScalarVariable& target = system.variable(link.target);
-    const std::string text = "connection '" + toString(connection) + "'";
+    const std::string text = ssdFile.string() + ": connection '" + toString(connection) + "'";
     if (target.causality != md::Causality::Input) {
       throw Error(ErrorCode::Unsupported,
                   text + " ends at " + std::string(md::toString(target.causality)) + " '" +
@@ -78,7 +100,22 @@ void resolveConnections(LoadedSystem& system) {
                       std::string(md::toString(target.type)) + " '" + toString(connection.end) +
                       "'");
     }
-    system.links.push_back(link);
+    link.conversion =
+        ssp::resolveConversion(endOf(system, link.source), connection.path, endOf(system, link.target));
+    system.links.push_back(std::move(link));
+  }
+}
+
+// The bindings whose set or mapping lies inside the FMU (sourceBase="component"), read from the
+// unpacked FMU and applied.
+void readBindingsInFmus(LoadedSystem& system, const LoadOptions& options) {
+  for (std::size_t i = 0; i < system.components.size(); ++i) {
+    for (ssp::ParameterBinding& binding : system.structure.components[i].parameterBindings) {
+      if (binding.sourceBase == ssp::SourceBase::Component || binding.mapping) {
+        binding = ssp::readComponentBinding(
+            binding, system.components[i].package->unpackedFolder(), options.xml);
+      }
+    }
   }
 }
 
@@ -150,12 +187,6 @@ LoadedSystem loadDescription(const std::filesystem::path& ssdFile, const LoadOpt
   system.file = ssdFile;
   system.structure = ssp::readSystemStructure(ssdFile, options.xml, packageRoot);
   system.annotations = readFlexarmAnnotations(ssdFile, options.xml);
-  if (!system.structure.systemParameterBindings.empty()) {
-    throw Error(ErrorCode::Unsupported,
-                ssdFile.string() +
-                    ": parameter bindings on the system itself are not supported; bind the "
-                    "components' parameters directly");
-  }
   std::map<std::filesystem::path, std::shared_ptr<const importer::FmuPackage>> opened;
   ssp::ComponentDescriptions descriptions;
   for (const ssp::Component& component : system.structure.components) {
@@ -167,6 +198,7 @@ LoadedSystem loadDescription(const std::filesystem::path& ssdFile, const LoadOpt
   for (const SystemComponent& component : system.components) {
     descriptions.emplace(component.name, &component.description());
   }
+  readBindingsInFmus(system, options);
   ssp::checkInterfaces(system.structure, descriptions);
 
   for (const auto& [name, multiple] : system.annotations.stepMultiples) {
@@ -183,24 +215,22 @@ LoadedSystem loadDescription(const std::filesystem::path& ssdFile, const LoadOpt
     SystemComponent& loaded = system.components[i];
     for (const ssp::ParameterBinding& binding : component.parameterBindings) {
       for (const ssp::ParameterValue& parameter : binding.values) {
-        const std::uint32_t index =
-            indexOrThrow(loaded.description(), binding.boundName(parameter), component.name);
+        const std::string name = binding.boundName(parameter);
+        const std::uint32_t index = indexOrThrow(loaded.description(), name, component.name);
         try {
           // checkInterfaces has matched the types already; this guards the invariant.
-          loaded.bindings.emplace_back(
-              index, parameterValue(parameter, loaded.description().variableAt(index)));
+          const md::ScalarVariable& variable = loaded.description().variableAt(index);
+          ssp::ParameterValue resolved = parameter;
+          resolved.value = ssp::resolveParameter(parameter, endOf(system, {i, index}));
+          loaded.bindings.emplace_back(index, parameterValue(resolved, variable));
         } catch (const Error& error) {
-          throw Error(error.code(), ssdFile.string() + ": component '" + component.name +
-                                        "': " + error.what());
+          throw Error(error.code(), (binding.origin.empty() ? ssdFile.string() : binding.origin) +
+                                        ": component '" + component.name + "': " + error.what());
         }
       }
     }
   }
-  try {
-    resolveConnections(system);
-  } catch (const Error& error) {
-    throw Error(error.code(), ssdFile.string() + ": " + error.what());
-  }
+  resolveConnections(system, ssdFile);
   return system;
 }
 

@@ -1,19 +1,20 @@
 #pragma once
-// A system ready to run: the .ssd read and validated (tools/ssp), one FmuPackage per distinct
-// FMU file (instances of the same FMU share it: one unzip, one dlopen), the interfaces checked
-// against the FMUs' descriptions, every component-to-component connection resolved to the two
-// variables it joins, the parameter bindings (inline or from .ssv files) resolved to values, and
-// the flexarm annotations (step multiples, base step, algorithm) read. Nothing is instantiated
-// yet. An .ssp package is unpacked first (system_package.hpp) and its SystemStructure.ssd loaded,
-// its sources confined to the package. Once loaded the system is only read, so threads may share
-// one (a study's workers do).
+// A system ready to run: the .ssd read, flattened and validated (tools/ssp: nested systems,
+// signal dictionaries, system-level bindings and parameter mappings are resolved there, once, so
+// nothing after the loader sees them), one FmuPackage per distinct FMU file (instances of the
+// same FMU share it: one unzip, one dlopen), the parameter sets and mappings that lie inside an FMU
+// (sourceBase="component") read from it, the interfaces checked against the FMUs' descriptions,
+// every component-to-component connection resolved to the two variables it joins and the
+// conversion it makes (units, transformations: tools/ssp/value_resolution.hpp), the parameter
+// bindings resolved to values, and the flexarm annotations (step multiples, base step, algorithm)
+// read. Nothing is instantiated yet. An .ssp package is unpacked first (system_package.hpp) and
+// its SystemStructure.ssd loaded, its sources confined to the package. Once loaded the system is
+// only read, so threads may share one (a study's workers do).
 //
 // Accepted connections join an output (or calculated parameter) of one component to an input of
 // another (or the same) component, of the same base type. A connection that ends at a parameter
-// is refused (parameters are set by bindings or --set); connections to or from the system's own
-// connectors carry nothing in a standalone run and are kept aside (systemConnections); system-level
-// parameter bindings are refused, so bindings are those of components, whose prefix is prepended
-// to the names of their set.
+// is refused (parameters are set by bindings or --set); connections to or from the root system's
+// own connectors carry nothing in a standalone run and are kept aside (systemConnections).
 #include <cstdint>
 #include <filesystem>
 #include <memory>
@@ -30,6 +31,7 @@
 #include "tools/master/value.hpp"
 #include "tools/ssp/hardened_xml.hpp"
 #include "tools/ssp/system_structure.hpp"
+#include "tools/ssp/value_conversion.hpp"
 
 namespace flexarm::master {
 
@@ -55,6 +57,9 @@ struct SystemComponent {
 struct Link {
   VariableRef source;  // an output or calculated parameter
   VariableRef target;  // an input
+  // What the connection does to each value on its way (unit conversions, transformations);
+  // identity for most.
+  ssp::ValueConversion conversion{};
 };
 
 struct LoadedSystem {
@@ -73,7 +78,7 @@ struct LoadedSystem {
   std::string nameOf(const VariableRef& ref) const;
   std::optional<std::size_t> findComponent(std::string_view name) const;
   // Resolves "component.variable" (the component name is the longest prefix before a '.' that
-  // names a component). Throws flexarm::Error(InvalidArgument) naming what is unknown.
+  // names a component; a component of a nested system is named by its path, "outer.inner.c"). Throws flexarm::Error(InvalidArgument) naming what is unknown.
   VariableRef resolve(std::string_view qualifiedName) const;
   // The link that feeds this input, or nullptr.
   const Link* linkInto(const VariableRef& input) const;

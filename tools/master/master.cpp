@@ -109,16 +109,17 @@ importer::Fmi2Instance Master::instantiate(std::size_t component) const {
 }
 
 void Master::initialize() {
-  if (!instances_.empty()) {
+  if (initialized_) {
     throw Error(ErrorCode::InvalidState, "the master is already initialised");
   }
   instances_.reserve(system_.components.size());
   for (std::size_t c = 0; c < system_.components.size(); ++c) instances_.push_back(instantiate(c));
+  initialized_ = true;
   initializeInstances();
 }
 
 void Master::restart(std::vector<Assignment> assignments) {
-  if (instances_.empty()) {
+  if (!initialized_) {
     throw Error(ErrorCode::InvalidState, "restart() before initialize()");
   }
   settings_.assignments = std::move(assignments);
@@ -206,7 +207,7 @@ bool Master::stepComponent(std::size_t component) {
 }
 
 void Master::advance() {
-  if (instances_.empty()) {
+  if (!initialized_) {
     throw Error(ErrorCode::InvalidState, "advance() before initialize()");
   }
   if (finished()) {

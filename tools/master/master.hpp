@@ -140,6 +140,7 @@ class Master {
   std::size_t resetsRefused_ = 0;
   bool cannotRestart_ = false;
   Propagator propagator_;
+  bool initialized_ = false;  // a system may have no component at all
   std::vector<importer::Fmi2Instance> instances_;  // each freed (fmi2FreeInstance) with the Master
 };
 

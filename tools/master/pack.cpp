@@ -112,15 +112,6 @@ void planSource(Plan& plan, const std::string& owner, const std::string& sourceT
   plan.owners.emplace(entry, owner + " source '" + sourceText + "'");
 }
 
-void planBindings(Plan& plan, const std::string& owner,
-                  const std::vector<ssp::ParameterBinding>& bindings) {
-  for (const ssp::ParameterBinding& binding : bindings) {
-    if (!binding.sourceText.empty()) {
-      planSource(plan, owner + " parameter binding", binding.sourceText, binding.source);
-    }
-  }
-}
-
 }  // namespace
 
 PackReport packSystem(const fs::path& ssdFile, const fs::path& output) {
@@ -136,11 +127,8 @@ PackReport packSystem(const fs::path& ssdFile, const fs::path& output) {
   }
   const ssp::SystemStructure structure = ssp::readSystemStructure(ssdFile);
   Plan plan;
-  planBindings(plan, "the system's", structure.systemParameterBindings);
-  for (const ssp::Component& component : structure.components) {
-    const std::string owner = "component '" + component.name + "'";
-    planSource(plan, owner, component.sourceText, component.source);
-    planBindings(plan, owner, component.parameterBindings);
+  for (const ssp::SourceReference& source : structure.sources) {
+    planSource(plan, source.owner, source.text, source.file);
   }
 
   PackReport report;
@@ -150,7 +138,9 @@ PackReport packSystem(const fs::path& ssdFile, const fs::path& output) {
   report.entries.insert(report.entries.end(), resources.begin(), resources.end());
 
   std::vector<ZipEntry> entries;
-  entries.push_back({kDefaultSystemEntry, ssp::rewriteSources(ssdFile, plan.replacements), true});
+  const ssp::xml::Document document = ssp::xml::readFile(ssdFile);
+  ssp::rewriteSources(document.get(), plan.replacements, ssdFile);
+  entries.push_back({kDefaultSystemEntry, ssp::serialiseDocument(document.get(), ssdFile), true});
   for (const PackedEntry& resource : resources) {
     refuseOwnInput(output, resource.from);
     const bool isFmu = resource.from.extension() == ".fmu";  // a zip already: stored as it is

@@ -25,6 +25,7 @@ PortGraph::PortGraph(const LoadedSystem& system) : system_(system) {
     const std::size_t from = numberOf.at(link.source), to = numberOf.at(link.target);
     graph_.addEdge(from, to);
     nodes_[to].source = from;
+    nodes_[to].conversion = link.conversion.isIdentity() ? nullptr : &link.conversion;
   }
   for (std::size_t node = 0; node < nodes_.size(); ++node) {
     const VariableRef& output = nodes_[node].port;

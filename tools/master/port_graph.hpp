@@ -21,6 +21,9 @@ struct PortNode {
   VariableRef port;
   bool isInput = false;
   std::size_t source = 0;  // for an input: the node of the output that feeds it
+  // For an input: what its connection does to the values on their way (units, transformations);
+  // nullptr for the identity. Points into the system's links.
+  const ssp::ValueConversion* conversion = nullptr;
 };
 
 // One step of propagation: a single port, or the ports of one algebraic loop.

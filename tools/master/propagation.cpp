@@ -116,6 +116,25 @@ void Propagator::buildStages() {
   }
 }
 
+double Propagator::arrivingReal(std::size_t node) const {
+  const PortNode& port = graph_.nodes()[node];
+  // Connections join variables of one base type (checked when the system was loaded).
+  const double value = std::get<double>(values_[port.source]);
+  return port.conversion == nullptr ? value : port.conversion->apply(value);
+}
+
+Value Propagator::arriving(std::size_t node) const {
+  const PortNode& port = graph_.nodes()[node];
+  const Value& value = values_[port.source];
+  if (port.conversion == nullptr) {
+    return value;
+  }
+  if (const auto* real = std::get_if<double>(&value)) return port.conversion->apply(*real);
+  if (const auto* integer = std::get_if<int>(&value)) return port.conversion->apply(*integer);
+  if (const auto* boolean = std::get_if<bool>(&value)) return port.conversion->apply(*boolean);
+  return value;  // Strings have no transformation
+}
+
 void Propagator::readOutput(std::span<importer::Fmi2Instance> instances, std::size_t node) {
   const VariableRef& port = graph_.nodes()[node].port;
   values_[node] = readValue(instances[port.component], system_.variable(port));
@@ -144,8 +163,7 @@ void Propagator::propagate(std::span<importer::Fmi2Instance> instances, const st
         continue;  // it holds the inputs of its last step
       }
       for (std::size_t i = 0; i < t.nodes.size(); ++i) {
-        // Connections join variables of one base type (checked when the system was loaded).
-        t.values[i] = std::get<double>(values_[graph_.nodes()[t.nodes[i]].source]);
+        t.values[i] = arrivingReal(t.nodes[i]);
       }
       instances[t.component].setReal(t.references, t.values);
       for (std::size_t i = 0; i < t.nodes.size(); ++i) {
@@ -154,7 +172,7 @@ void Propagator::propagate(std::span<importer::Fmi2Instance> instances, const st
     }
     for (const std::size_t node : stage.otherWrites) {
       if (due[graph_.nodes()[node].port.component]) {
-        writeInput(instances, node, values_[graph_.nodes()[node].source]);
+        writeInput(instances, node, arriving(node));
       }
     }
     for (const std::size_t g : stage.loops) {
@@ -165,9 +183,8 @@ void Propagator::propagate(std::span<importer::Fmi2Instance> instances, const st
 
 void Propagator::refreshInputs(std::span<importer::Fmi2Instance> instances, std::size_t component) {
   for (const std::size_t node : inputsOf_.at(component)) {
-    const std::size_t source = graph_.nodes()[node].source;
-    readOutput(instances, source);
-    writeInput(instances, node, values_[source]);
+    readOutput(instances, graph_.nodes()[node].source);
+    writeInput(instances, node, arriving(node));
   }
 }
 
@@ -199,10 +216,10 @@ void Propagator::solveLoop(std::span<importer::Fmi2Instance> instances, const Pr
     readOutputs();
     change = Change{};
     for (const std::size_t node : inputs) {
-      change.add(values_[node], values_[graph_.nodes()[node].source]);
+      change.add(values_[node], arriving(node));
     }
     for (const std::size_t node : inputs) {
-      values_[node] = values_[graph_.nodes()[node].source];
+      values_[node] = arriving(node);
     }
     if (change.converged(settings_.relativeTolerance)) {
       for (const std::size_t node : inputs) {

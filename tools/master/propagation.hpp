@@ -12,6 +12,10 @@
 // fmi2GetReal per component for all its Real outputs of that stage, then its inputs written, one
 // fmi2SetReal per due component; then its loops are solved. Nothing is allocated per step.
 //
+// Every value an input receives from its output passes the connection's conversion (unit
+// conversions and SSP transformations, resolved by the loader: loaded_system.hpp); one function,
+// arriving(), applies it, and an identity costs one test.
+//
 // An algebraic loop (a group of several ports) is solved by fixed-point iteration on its due
 // inputs u: starting from the values they hold (the start values the first time), each iteration
 // writes u, reads the loop's outputs y, and takes as the new u the outputs that feed them,
@@ -75,6 +79,9 @@ class Propagator {
   void buildStages();
   static RealTransfer& transferFor(std::vector<RealTransfer>& transfers, std::size_t component);
 
+  // The value input `node` receives: its source's, through the connection's conversion.
+  Value arriving(std::size_t node) const;
+  double arrivingReal(std::size_t node) const;
   void readOutput(std::span<importer::Fmi2Instance> instances, std::size_t node);
   void writeInput(std::span<importer::Fmi2Instance> instances, std::size_t node, Value value);
   void solveLoop(std::span<importer::Fmi2Instance> instances, const PropagationGroup& group,

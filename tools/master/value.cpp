@@ -9,6 +9,7 @@
 #include <type_traits>
 
 #include "common/error.hpp"
+#include "tools/ssp/value_resolution.hpp"
 #include "common/number_text.hpp"
 
 namespace flexarm::master {
@@ -78,13 +79,35 @@ bool holdsType(const Value& value, md::VariableType type) {
 }
 
 Value parameterValue(const ssp::ParameterValue& parameter, const md::ScalarVariable& variable) {
-  Value value = parameter.value;
+  if (std::holds_alternative<ssp::EnumerationItemValue>(parameter.value)) {
+    throw Error(ErrorCode::InvalidArgument,
+                "parameter value '" + parameter.name + "' is the enumeration item '" +
+                    std::get<ssp::EnumerationItemValue>(parameter.value).item +
+                    "', which only its variable's enumeration type turns into a value");
+  }
+  Value value = std::visit(
+      [](const auto& data) -> Value {
+        if constexpr (std::is_same_v<std::decay_t<decltype(data)>, ssp::EnumerationItemValue>) {
+          return 0;  // refused above
+        } else {
+          return data;
+        }
+      },
+      parameter.value);
   if (!holdsType(value, variable.type)) {
     throw Error(ErrorCode::InvalidArgument, "parameter value '" + parameter.name +
                                                 "' does not fit the FMU's variable type " +
                                                 std::string(md::toString(variable.type)));
   }
   return value;
+}
+
+Value resolvedParameterValue(const ssp::ParameterValue& parameter,
+                             const md::ModelDescription& description,
+                             const md::ScalarVariable& variable, const std::string& qualifiedName) {
+  ssp::ParameterValue resolved = parameter;
+  resolved.value = ssp::resolveParameter(parameter, ssp::variableEnd(description, variable, qualifiedName));
+  return parameterValue(resolved, variable);
 }
 
 Value parseValue(md::VariableType type, std::string_view text) {

@@ -25,10 +25,19 @@ bool holdsType(const Value& value, md::VariableType type);
 // Throws flexarm::Error(InvalidArgument) "'<text>' is not a <what>" otherwise.
 Value parseValue(md::VariableType type, std::string_view text);
 
-// The value of an SSP parameter (of an .ssd binding or an .ssv file) for `variable`: the set's
-// types match the master's one to one (an Integer value also fits an Enumeration variable).
-// Throws flexarm::Error(InvalidArgument) "parameter value '<name>' does not fit ..." otherwise.
+// The value of an SSP parameter (of an .ssd binding or an .ssv file) for `variable`, taken as it
+// is: the set's types match the master's one to one (an Integer value also fits an Enumeration
+// variable). Throws flexarm::Error(InvalidArgument) "parameter value '<name>' does not fit ..."
+// otherwise, and for an ssv:Enumeration item (resolvedParameterValue knows its type).
 Value parameterValue(const ssp::ParameterValue& parameter, const md::ScalarVariable& variable);
+
+// The same after the parameter's way to the variable (tools/ssp/value_resolution.hpp): its unit
+// converted to the variable's, its mapping and connection transformations applied, an enumeration
+// item turned into its value in the variable's type. `qualifiedName` ("plant.torque") is for
+// messages.
+Value resolvedParameterValue(const ssp::ParameterValue& parameter,
+                             const md::ModelDescription& description,
+                             const md::ScalarVariable& variable, const std::string& qualifiedName);
 
 // The value's start attribute of the description (its XML lexical form), or zeroValue when the
 // variable has none.

@@ -17,6 +17,10 @@ bool typesAgree(ConnectorType connector, md::VariableType variable) {
       return variable == md::VariableType::Boolean;
     case ConnectorType::String:
       return variable == md::VariableType::String;
+    case ConnectorType::Enumeration:
+      // An ssc:Enumeration connector or an ssv:Enumeration value: an item of the variable's
+      // enumeration type, or of the value's own type for an Integer variable.
+      return variable == md::VariableType::Enumeration || variable == md::VariableType::Integer;
   }
   return false;
 }
@@ -32,6 +36,8 @@ md::Causality causalityOf(ConnectorKind kind) {
       return md::Causality::Parameter;
     case ConnectorKind::CalculatedParameter:
       return md::Causality::CalculatedParameter;
+    case ConnectorKind::Inout:
+      break;  // only on signal dictionary references, never on a component
   }
   return md::Causality::Local;
 }

@@ -19,9 +19,14 @@ struct BufferFreer {
   void operator()(xmlBuffer* buffer) const noexcept { xmlBufferFree(buffer); }
 };
 
+// The elements whose source names a file of the system (SSP 1.0 sections 5.2.3, 5.3.3, 5.4); a
+// source resolved against the component (sourceBase="component") lies inside the FMU and stays.
 bool hasSource(const xmlNode* node) {
-  return xml::isElement(node, kSsdNamespace, "Component") ||
-         xml::isElement(node, kSsdNamespace, "ParameterBinding");
+  const bool referencing = xml::isElement(node, kSsdNamespace, "Component") ||
+                           xml::isElement(node, kSsdNamespace, "ParameterBinding") ||
+                           xml::isElement(node, kSsdNamespace, "ParameterMapping") ||
+                           xml::isElement(node, kSsdNamespace, "SignalDictionary");
+  return referencing && xml::attribute(node, "sourceBase").value_or("SSD") != "component";
 }
 
 void replaceSource(xmlNode* node, const SourceReplacements& replacements,
@@ -42,8 +47,10 @@ void replaceSource(xmlNode* node, const SourceReplacements& replacements,
   }
 }
 
+}  // namespace
+
 // Libxml2's own writer, without reformatting: the text between elements stays as it was.
-std::string serialise(xmlDoc* document, const std::filesystem::path& ssdFile) {
+std::string serialiseDocument(xmlDoc* document, const std::filesystem::path& ssdFile) {
   const std::unique_ptr<xmlBuffer, BufferFreer> buffer(xmlBufferCreate());
   if (!buffer) {
     throw Error(ErrorCode::Io, ssdFile.string() + ": out of memory while writing");
@@ -59,14 +66,11 @@ std::string serialise(xmlDoc* document, const std::filesystem::path& ssdFile) {
           static_cast<std::size_t>(xmlBufferLength(buffer.get()))};
 }
 
-}  // namespace
-
-std::string rewriteSources(const std::filesystem::path& ssdFile,
-                           const SourceReplacements& replacements, const xml::Limits& limits) {
-  const xml::Document document = xml::readFile(ssdFile, limits);
+void rewriteSources(xmlDoc* document, const SourceReplacements& replacements,
+                    const std::filesystem::path& ssdFile) {
   // Without recursion; the reader has bounded the depth, the walk does not need it to.
   std::vector<xmlNode*> pending;
-  if (xmlNode* root = xmlDocGetRootElement(document.get())) {
+  if (xmlNode* root = xmlDocGetRootElement(document)) {
     pending.push_back(root);
   }
   while (!pending.empty()) {
@@ -81,7 +85,13 @@ std::string rewriteSources(const std::filesystem::path& ssdFile,
       }
     }
   }
-  return serialise(document.get(), ssdFile);
+}
+
+std::string rewriteSources(const std::filesystem::path& ssdFile,
+                           const SourceReplacements& replacements, const xml::Limits& limits) {
+  const xml::Document document = xml::readFile(ssdFile, limits);
+  rewriteSources(document.get(), replacements, ssdFile);
+  return serialiseDocument(document.get(), ssdFile);
 }
 
 }  // namespace flexarm::ssp

@@ -20,6 +20,14 @@ bool canStart(const ConnectionEnd& end, ConnectorKind kind) {
 
 bool canEnd(const ConnectionEnd& end, ConnectorKind kind) { return !canStart(end, kind); }
 
+// Integer and Enumeration values are both fmi2Integer (FMI 2.0 section 2.1.7).
+bool typesFit(ConnectorType a, ConnectorType b) {
+  const auto integral = [](ConnectorType t) {
+    return t == ConnectorType::Integer || t == ConnectorType::Enumeration;
+  };
+  return a == b || (integral(a) && integral(b));
+}
+
 std::string describeOwner(const ConnectionEnd& end) {
   return end.isSystem() ? std::string("the system") : "component '" + end.element + "'";
 }
@@ -70,7 +78,6 @@ void checkComponents(const SystemStructure& structure, ProblemList& problems) {
     }
   }
   checkUniqueConnectorNames(structure.systemConnectors, "the system", problems);
-  checkUniqueParameterNames(structure.systemParameterBindings, "the system", problems);
   for (const Component& component : structure.components) {
     const std::string owner = "component '" + component.name + "'";
     checkUniqueConnectorNames(component.connectors, owner, problems);
@@ -113,7 +120,7 @@ void checkConnections(const SystemStructure& structure, ProblemList& problems) {
                    "output of the system");
     }
     if (start != nullptr && end != nullptr && start->type && end->type &&
-        *start->type != *end->type) {
+        !typesFit(*start->type, *end->type)) {
       problems.add("connection '" + toString(connection) + "' connects " +
                    std::string(toString(*start->type)) + " to " +
                    std::string(toString(*end->type)));

@@ -1,16 +1,18 @@
 #include "tools/ssp/ssv_reader.hpp"
 
 #include "common/error.hpp"
+#include "tools/ssp/common_content_reader.hpp"
 
 namespace flexarm::ssp {
 namespace {
 
-ParameterValue readParameter(const xmlNode* node, const ElementReader& reader) {
+ParameterValue readParameter(const xmlNode* node, const ElementReader& reader,
+                             const FileDefinitions& definitions) {
   ParameterValue parameter;
   parameter.name = reader.required(node, "name");
   const xmlNode* valueNode = nullptr;
   for (const xmlNode* child = node->children; child != nullptr; child = child->next) {
-    if (xml::inNamespace(child, kSsvNamespace)) {
+    if (xml::inNamespace(child, kSsvNamespace) && xml::localName(child) != "Annotations") {
       if (valueNode != nullptr) {
         reader.fail(child, "parameter '" + parameter.name + "' has more than one value");
       }
@@ -19,21 +21,37 @@ ParameterValue readParameter(const xmlNode* node, const ElementReader& reader) {
   }
   if (valueNode == nullptr) {
     reader.fail(node, "parameter '" + parameter.name +
-                          "' has no value (ssv:Real, ssv:Integer, ssv:Boolean or ssv:String)");
+                          "' has no value (ssv:Real, ssv:Integer, ssv:Boolean, ssv:String or "
+                          "ssv:Enumeration)");
   }
   const std::string typeName = xml::localName(valueNode);
   if (typeName == "Real") {
     parameter.value = reader.toDouble(valueNode, "value", reader.required(valueNode, "value"));
     parameter.unit = xml::attribute(valueNode, "unit").value_or("");
+    if (const UnitDefinition* unit = definitions.findUnit(parameter.unit)) {
+      parameter.unitDefinition = unit->base;
+    }
   } else if (typeName == "Integer") {
     parameter.value = reader.toInt(valueNode, "value", reader.required(valueNode, "value"));
   } else if (typeName == "Boolean") {
     parameter.value = reader.toBool(valueNode, "value", reader.required(valueNode, "value"));
   } else if (typeName == "String") {
     parameter.value = reader.required(valueNode, "value");
-  } else if (typeName == "Enumeration" || typeName == "Binary") {
-    reader.unsupported(valueNode, "parameter '" + parameter.name + "' has an ssv:" + typeName +
-                                      " value; supported are Real, Integer, Boolean and String");
+  } else if (typeName == "Enumeration") {
+    EnumerationItemValue item{reader.required(valueNode, "value"),
+                              xml::attribute(valueNode, "name").value_or("")};
+    if (const EnumerationDefinition* type = definitions.findEnumeration(item.type)) {
+      if (type->valueOf(item.item) == nullptr) {
+        reader.fail(valueNode, "parameter '" + parameter.name + "' has the value '" + item.item +
+                                   "', which is not an item of enumeration '" + item.type + "'");
+      }
+      parameter.enumerationDefinition = *type;
+    }
+    parameter.value = std::move(item);
+  } else if (typeName == "Binary") {
+    reader.unsupported(valueNode, "parameter '" + parameter.name +
+                                      "' has an ssv:Binary value; supported are Real, Integer, "
+                                      "Boolean, String and Enumeration");
   } else {
     reader.fail(valueNode, "parameter '" + parameter.name +
                                "' has an unknown value element ssv:" + typeName);
@@ -60,6 +78,7 @@ ParameterSet readDocument(const xmlDoc* document, const std::filesystem::path& s
 ParameterSet readParameterSet(const xmlNode* set, const ElementReader& reader) {
   ParameterSet result;
   result.name = xml::attribute(set, "name").value_or("");
+  const FileDefinitions definitions = readFileDefinitions(set, kSsvNamespace, reader);
   for (const xmlNode* parameters = set->children; parameters != nullptr;
        parameters = parameters->next) {
     if (!xml::isElement(parameters, kSsvNamespace, "Parameters")) {
@@ -68,7 +87,7 @@ ParameterSet readParameterSet(const xmlNode* set, const ElementReader& reader) {
     for (const xmlNode* parameter = parameters->children; parameter != nullptr;
          parameter = parameter->next) {
       if (xml::isElement(parameter, kSsvNamespace, "Parameter")) {
-        result.values.push_back(readParameter(parameter, reader));
+        result.values.push_back(readParameter(parameter, reader, definitions));
       }
     }
   }

@@ -25,6 +25,8 @@ std::string_view toString(ConnectorKind kind) {
       return "parameter";
     case ConnectorKind::CalculatedParameter:
       return "calculatedParameter";
+    case ConnectorKind::Inout:
+      return "inout";
   }
   return "unknown";
 }
@@ -39,6 +41,8 @@ std::string_view toString(ConnectorType type) {
       return "Boolean";
     case ConnectorType::String:
       return "String";
+    case ConnectorType::Enumeration:
+      return "Enumeration";
   }
   return "unknown";
 }
@@ -48,12 +52,23 @@ static_assert(std::is_same_v<std::variant_alternative_t<0, ParameterData>, doubl
 static_assert(std::is_same_v<std::variant_alternative_t<1, ParameterData>, int>);
 static_assert(std::is_same_v<std::variant_alternative_t<2, ParameterData>, bool>);
 static_assert(std::is_same_v<std::variant_alternative_t<3, ParameterData>, std::string>);
+static_assert(std::is_same_v<std::variant_alternative_t<4, ParameterData>, EnumerationItemValue>);
 static_assert(static_cast<int>(ConnectorType::Real) == 0 &&
               static_cast<int>(ConnectorType::Integer) == 1 &&
               static_cast<int>(ConnectorType::Boolean) == 2 &&
-              static_cast<int>(ConnectorType::String) == 3);
+              static_cast<int>(ConnectorType::String) == 3 &&
+              static_cast<int>(ConnectorType::Enumeration) == 4);
 
 ConnectorType ParameterValue::type() const { return static_cast<ConnectorType>(value.index()); }
+
+DeclaredType declaredType(const Connector& connector) {
+  return {connector.type, connector.unit, connector.unitDefinition,
+          connector.enumerationDefinition
+              ? connector.enumerationDefinition
+              : (connector.enumeration.empty()
+                     ? std::nullopt
+                     : std::optional<EnumerationDefinition>(EnumerationDefinition{connector.enumeration, {}}))};
+}
 
 const Connector* Component::findConnector(std::string_view connectorName) const {
   return findByName(connectors, connectorName);
