@@ -49,7 +49,11 @@ flexarm_add_master_test(progress_bar_test)
 flexarm_add_master_test(interrupt_test)
 flexarm_add_master_test(fmu_info_test FMUS)
 flexarm_add_master_test(zip_writer_test)
+flexarm_add_master_test(package_annotations_test)
+target_compile_definitions(package_annotations_test PRIVATE "FLEXARM_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 flexarm_add_master_test(pack_test FMUS)
+target_compile_definitions(pack_test PRIVATE "FLEXARM_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
+add_dependencies(pack_test flexarm_scenario_packages)  # the scenarios' FMUs, next to the copies
 flexarm_add_master_test(cli_test)
 flexarm_add_master_test(flexarm_executable_test FMUS EXECUTABLE LIBS flexarm_model
   SOURCES ${PROJECT_SOURCE_DIR}/tests/tools/zip_builder.cpp)
@@ -62,6 +66,11 @@ flexarm_add_master_test(ssp_constructs_test FMUS SOURCES ${PROJECT_SOURCE_DIR}/t
 target_compile_definitions(ssp_constructs_test PRIVATE
   "FLEXARM_TEST_DATA_SOURCE_DIR=\"${FLEXARM_TEST_DATA_SOURCE_DIR}\""
   "FLEXARM_REFERENCE_FMU_DIR=\"${PROJECT_SOURCE_DIR}/../shared/reference-fmus/2.0\"")
+
+# A packed scenario run by OpenModelica's OMSimulator, where it is installed (FLEXARM_OMSIMULATOR
+# or PATH; skipped otherwise).
+flexarm_add_master_test(omsimulator_test FMUS EXECUTABLE)
+add_dependencies(omsimulator_test flexarm_scenario_packages)
 
 # The Modelica Association's Reference FMUs, run where they are (../shared/reference-fmus/2.0; the
 # tests skip with a message when the folder is absent).

@@ -169,11 +169,13 @@ class SsdBuilder {
         "<ssd:System name=\"" + systemName_ + "\"><ssd:Elements>\n";
     for (const auto& c : components_) {
       s += "<ssd:Component name=\"" + c.name + "\" source=\"" + c.source + "\">";
-      s += "<ssd:Connectors>";
-      for (const auto& [name, kind] : c.connectors) {
-        s += "<ssd:Connector name=\"" + name + "\" kind=\"" + kind + "\"/>";
+      if (!c.connectors.empty()) {  // SSP 1.0: a Connectors element holds one or more
+        s += "<ssd:Connectors>";
+        for (const auto& [name, kind] : c.connectors) {
+          s += "<ssd:Connector name=\"" + name + "\" kind=\"" + kind + "\"/>";
+        }
+        s += "</ssd:Connectors>";
       }
-      s += "</ssd:Connectors>";
       if (!c.parameters.empty() || !c.bindingFiles.empty()) s += "<ssd:ParameterBindings>";
       if (!c.parameters.empty()) {
         s += "<ssd:ParameterBinding><ssd:ParameterValues>"
@@ -190,9 +192,13 @@ class SsdBuilder {
       }
       s += "</ssd:Component>\n";
     }
-    s += "</ssd:Elements><ssd:Connections>\n";
-    for (const auto& c : connections_) s += c + "\n";
-    s += "</ssd:Connections></ssd:System>\n" + experiment_ + "\n</ssd:SystemStructureDescription>\n";
+    s += "</ssd:Elements>";
+    if (!connections_.empty()) {
+      s += "<ssd:Connections>\n";
+      for (const auto& c : connections_) s += c + "\n";
+      s += "</ssd:Connections>";
+    }
+    s += "</ssd:System>\n" + experiment_ + "\n</ssd:SystemStructureDescription>\n";
     return s;
   }
 

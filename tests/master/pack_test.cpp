@@ -4,11 +4,17 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "common/error.hpp"
 #include "master_test_support.hpp"
 #include "tools/importer/archive.hpp"
 #include "tools/importer/temporary_folder.hpp"
+#include "tests/support/ssp_schema.hpp"
 #include "tools/master/flexarm_annotations.hpp"
+#include "tools/master/loaded_system.hpp"
+#include "tools/master/package_annotations.hpp"
+#include "tools/ssp/hardened_xml.hpp"
 #include "tools/ssp/ssd_reader.hpp"
 
 namespace flexarm::master {
@@ -171,6 +177,198 @@ TEST_F(PackTest, AMissingFmuIsNamedWithItsComponentAndNothingIsWritten) {
   EXPECT_NE(message.find("component 'ghost' source '"), std::string::npos) << message;
   EXPECT_NE(message.find("absent.fmu' is not a file that can be read"), std::string::npos) << message;
   EXPECT_FALSE(fs::exists(path("s.ssp")));
+}
+
+// ---- packages other tools import ----
+
+// The qualified name as OMSimulator's reader (pugixml, no namespaces) sees it: "ssd:System".
+std::string qualifiedName(const xmlNode* node) { return ssp::xml::displayName(node); }
+
+std::vector<const xmlNode*> elementChildren(const xmlNode* node) {
+  std::vector<const xmlNode*> children;
+  for (const xmlNode* child = node->children; child != nullptr; child = child->next) {
+    if (child->type == XML_ELEMENT_NODE) children.push_back(child);
+  }
+  return children;
+}
+
+// What OMSimulator 2.1's importer accepts, by the element names it compares with (its
+// Model.cpp importFromSSD, System.cpp importFromSSD, ComponentFMUCS.cpp NewComponent): anything
+// else stops the import ("wrong xml schema detected").
+void expectWhatOmSimulatorAccepts(const xmlNode* system, const std::string& where) {
+  for (const xmlNode* child : elementChildren(system)) {
+    const std::string name = qualifiedName(child);
+    EXPECT_TRUE(name == "ssd:Connectors" || name == "ssd:ElementGeometry" || name == "ssd:ParameterBindings" ||
+                name == "ssd:Connections" || name == "ssd:Elements" || name == "ssd:Annotations")
+        << where << ": " << name << " in a system";
+    if (name != "ssd:Elements") continue;
+    for (const xmlNode* element : elementChildren(child)) {
+      const std::string kind = qualifiedName(element);
+      ASSERT_TRUE(kind == "ssd:Component" || kind == "ssd:System") << where << ": " << kind;
+      if (kind == "ssd:System") {
+        expectWhatOmSimulatorAccepts(element, where);
+        continue;
+      }
+      for (const xmlNode* part : elementChildren(element)) {
+        const std::string partName = qualifiedName(part);
+        EXPECT_TRUE(partName == "ssd:Connectors" || partName == "ssd:ElementGeometry" ||
+                    partName == "ssd:ParameterBindings")
+            << where << ": " << partName << " in component " << *ssp::xml::attribute(element, "name");
+      }
+    }
+  }
+}
+
+class PackedScenariosTest : public PackTest {
+ protected:
+  // Every shipped scenario's .ssd (as the build copies them next to ../fmus/).
+  static std::vector<fs::path> scenarios() {
+    std::vector<fs::path> files;
+    for (const auto& entry : fs::directory_iterator(FLEXARM_SCENARIO_DIR)) {
+      if (entry.path().extension() == ".ssd") files.push_back(entry.path());
+    }
+    std::sort(files.begin(), files.end());
+    return files;
+  }
+  // The scenario packed into this test's folder, and its SystemStructure.ssd unpacked.
+  std::pair<fs::path, fs::path> packed(const fs::path& ssd) {
+    const fs::path ssp = path(ssd.stem().string() + ".ssp");
+    packSystem(ssd, ssp);
+    return {ssp, unpack(ssp) / "SystemStructure.ssd"};
+  }
+};
+
+TEST_F(PackedScenariosTest, EveryScenarioHasWhatOmSimulatorRequiresAndStaysValidSsp) {
+  const std::vector<fs::path> files = scenarios();
+  ASSERT_GE(files.size(), 9u);
+  for (const fs::path& ssd : files) {
+    const auto [ssp, packedSsd] = packed(ssd);
+    const std::string text = readText(packedSsd);
+    const ssp::xml::Document document = ssp::xml::parse(text, packedSsd.string());
+    const xmlNode* root = xmlDocGetRootElement(document.get());
+    ASSERT_EQ(qualifiedName(root), "ssd:SystemStructureDescription");
+    const xmlNode* system = nullptr;
+    for (const xmlNode* child : elementChildren(root)) {
+      const std::string name = qualifiedName(child);
+      // OMSimulator 2.1 takes these two only (later versions take ssd:Units and ssd:Enumerations).
+      EXPECT_TRUE(name == "ssd:System" || name == "ssd:DefaultExperiment") << ssd << ": " << name;
+      if (name == "ssd:System") system = child;
+    }
+    ASSERT_NE(system, nullptr);
+    expectWhatOmSimulatorAccepts(system, ssd.string());
+    // The first annotation of the root system is OpenModelica's, with a fixed-step master at the
+    // system's base step (OMSimulator reads only the first).
+    const xmlNode* annotations = elementChildren(system).back();
+    ASSERT_EQ(qualifiedName(annotations), "ssd:Annotations") << ssd;
+    const xmlNode* first = elementChildren(annotations).front();
+    ASSERT_EQ(qualifiedName(first), "ssc:Annotation");
+    EXPECT_EQ(ssp::xml::attribute(first, "type"), std::optional<std::string>("org.openmodelica")) << ssd;
+    const xmlNode* oms = elementChildren(first).front();
+    ASSERT_EQ(qualifiedName(oms), "oms:Annotations");
+    const xmlNode* information = elementChildren(oms).front();
+    ASSERT_EQ(qualifiedName(information), "oms:SimulationInformation");
+    const xmlNode* master = elementChildren(information).front();
+    ASSERT_EQ(qualifiedName(master), "oms:FixedStepMaster");
+    EXPECT_EQ(ssp::xml::attribute(master, "description"), std::optional<std::string>("oms-ma"));
+    const FlexarmAnnotations before = readFlexarmAnnotations(ssd);
+    EXPECT_EQ(std::stod(*ssp::xml::attribute(master, "stepSize")), before.stepSize.value_or(1e-3)) << ssd;
+    // The step multiples moved to the system and read the same; nothing else of flexarm's changed.
+    const FlexarmAnnotations after = readFlexarmAnnotations(packedSsd);
+    EXPECT_EQ(after.stepMultiples, before.stepMultiples) << ssd;
+    EXPECT_EQ(after.stepSize, before.stepSize);
+    EXPECT_EQ(after.algorithm, before.algorithm);
+    EXPECT_EQ(after.outputInterval, before.outputInterval);
+    EXPECT_EQ(after.move.has_value(), before.move.has_value());
+    if (haveSspSchemas()) {
+      EXPECT_EQ(sspSchemaProblems(text, sspSchemaFolder() / "SystemStructureDescription.xsd"), "") << ssd;
+    }
+  }
+  if (!haveSspSchemas()) GTEST_SKIP() << "checked without the schemas: none at " << sspSchemaFolder();
+}
+
+TEST_F(PackedScenariosTest, EveryScenarioPackedReadsBackAsTheSameSystem) {
+  for (const fs::path& ssd : scenarios()) {
+    const auto [ssp, packedSsd] = packed(ssd);
+    const LoadedSystem original = loadSystem(ssd);
+    const LoadedSystem roundTrip = loadSystem(ssp);
+    ASSERT_EQ(roundTrip.components.size(), original.components.size()) << ssd;
+    for (std::size_t c = 0; c < original.components.size(); ++c) {
+      const SystemComponent& a = original.components[c];
+      const SystemComponent& b = roundTrip.components[c];
+      EXPECT_EQ(b.name, a.name);
+      EXPECT_EQ(b.description().guid, a.description().guid) << a.name;
+      EXPECT_EQ(b.stepMultiple, a.stepMultiple) << a.name;
+      EXPECT_EQ(b.bindings, a.bindings) << a.name;
+    }
+    ASSERT_EQ(roundTrip.links.size(), original.links.size()) << ssd;
+    for (std::size_t l = 0; l < original.links.size(); ++l) {
+      EXPECT_EQ(roundTrip.links[l].source, original.links[l].source);
+      EXPECT_EQ(roundTrip.links[l].target, original.links[l].target);
+      EXPECT_EQ(roundTrip.links[l].conversion, original.links[l].conversion);
+    }
+    EXPECT_EQ(roundTrip.structure.defaultExperiment, original.structure.defaultExperiment);
+    EXPECT_EQ(roundTrip.annotations.stepSize, original.annotations.stepSize);
+    EXPECT_EQ(roundTrip.annotations.algorithm, original.annotations.algorithm);
+    EXPECT_EQ(roundTrip.annotations.outputInterval, original.annotations.outputInterval);
+  }
+}
+
+TEST_F(PackTest, ACompoundSystemPacksItsMappingsAndDictionariesAndReadsTheSame) {
+  const fs::path data = fs::path(FLEXARM_SOURCE_DIR) / "tests/data/ssp";
+  fs::create_directories(path("fmus"));
+  for (const char* id : {"TestSource", "TestGain", "TestIntegrator"}) {
+    fs::copy_file(masterTestFmu(id), path("fmus") / (std::string(id) + ".fmu"));
+  }
+  for (const char* file : {"mapping.ssd", "mapping.ssv", "mapping.ssm", "dictionary.ssd", "bus.ssb", "nested.ssd"}) {
+    fs::copy_file(data / file, path(file));
+  }
+  for (const char* name : {"mapping", "dictionary", "nested"}) {
+    const fs::path ssd = path(std::string(name) + ".ssd");
+    const fs::path ssp = path(std::string(name) + ".ssp");
+    const PackReport report = packSystem(ssd, ssp);
+    const LoadedSystem original = loadSystem(ssd);
+    const LoadedSystem roundTrip = loadSystem(ssp);
+    ASSERT_EQ(roundTrip.components.size(), original.components.size()) << name;
+    for (std::size_t c = 0; c < original.components.size(); ++c) {
+      EXPECT_EQ(roundTrip.components[c].name, original.components[c].name);
+      EXPECT_EQ(roundTrip.components[c].bindings, original.components[c].bindings);
+    }
+    ASSERT_EQ(roundTrip.links.size(), original.links.size());
+    for (std::size_t l = 0; l < original.links.size(); ++l) {
+      EXPECT_EQ(roundTrip.links[l].conversion, original.links[l].conversion);
+    }
+    if (haveSspSchemas()) {
+      const fs::path root = unpack(ssp);
+      for (const PackedEntry& entry : report.entries) {
+        if (sspSchemaFor(entry.name).empty()) continue;
+        EXPECT_EQ(sspSchemaProblems(readText(root / entry.name), sspSchemaFor(entry.name)), "") << entry.name;
+      }
+    }
+  }
+  std::vector<std::string> names;
+  for (const PackedEntry& entry : packSystem(path("mapping.ssd"), path("m2.ssp")).entries) names.push_back(entry.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"SystemStructure.ssd", "resources/TestGain.fmu",
+                                             "resources/TestSource.fmu", "resources/mapping.ssm",
+                                             "resources/mapping.ssv"}));
+}
+
+TEST_F(PackTest, TheTestSystemsTheBuildersWriteAreValidSsp) {
+  if (!haveSspSchemas()) GTEST_SKIP() << "no SSP 1.0 schemas at " << sspSchemaFolder();
+  const std::string ssd = SsdBuilder()
+                              .component("g", masterTestFmu("TestGain"), 4)
+                              .real("k", 3)
+                              .parameterFile("p.ssv", "pre")
+                              .component("i", masterTestFmu("TestIntegrator"))
+                              .connect("g.y", "i.u")
+                              .experiment(0, 2, 0.25, "jacobi")
+                              .text();
+  EXPECT_EQ(sspSchemaProblems(ssd, sspSchemaFolder() / "SystemStructureDescription.xsd"), "");
+  EXPECT_EQ(sspSchemaProblems(SsdBuilder().component("g", "g.fmu").text(),
+                              sspSchemaFolder() / "SystemStructureDescription.xsd"),
+            "");
+  EXPECT_EQ(sspSchemaProblems(SsvBuilder().real("a", 1).text(),
+                              sspSchemaFolder() / "SystemStructureParameterValues.xsd"),
+            "");
 }
 
 }  // namespace

@@ -22,6 +22,7 @@ add_library(flexarm_master STATIC
   interrupt.cpp
   fmu_info.cpp
   zip_writer.cpp
+  package_annotations.cpp
   pack.cpp
   cli.cpp)
 target_include_directories(flexarm_master PUBLIC ${PROJECT_SOURCE_DIR})

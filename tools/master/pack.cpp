@@ -9,6 +9,8 @@
 #include <system_error>
 
 #include "common/error.hpp"
+#include "tools/master/flexarm_annotations.hpp"
+#include "tools/master/package_annotations.hpp"
 #include "tools/master/system_package.hpp"
 #include "tools/master/zip_writer.hpp"
 #include "tools/ssp/source_rewrite.hpp"
@@ -126,6 +128,7 @@ PackReport packSystem(const fs::path& ssdFile, const fs::path& output) {
                     "' must be named *.ssp, which is how 'flexarm run' knows a package");
   }
   const ssp::SystemStructure structure = ssp::readSystemStructure(ssdFile);
+  const FlexarmAnnotations annotations = readFlexarmAnnotations(ssdFile);
   Plan plan;
   for (const ssp::SourceReference& source : structure.sources) {
     planSource(plan, source.owner, source.text, source.file);
@@ -140,6 +143,9 @@ PackReport packSystem(const fs::path& ssdFile, const fs::path& output) {
   std::vector<ZipEntry> entries;
   const ssp::xml::Document document = ssp::xml::readFile(ssdFile);
   ssp::rewriteSources(document.get(), plan.replacements, ssdFile);
+  PortableSettings portable;
+  portable.stepSize = annotations.stepSize.value_or(portable.stepSize);
+  makeAnnotationsPortable(document.get(), portable, ssdFile);
   entries.push_back({kDefaultSystemEntry, ssp::serialiseDocument(document.get(), ssdFile), true});
   for (const PackedEntry& resource : resources) {
     refuseOwnInput(output, resource.from);

@@ -1,9 +1,14 @@
 #pragma once
 // `flexarm pack SYSTEM.ssd -o SYSTEM.ssp`: a system and every file it references written as one
-// SSP 1.0 package, so that a study is shared as one file. The package holds, in this order:
-//   SystemStructure.ssd         the .ssd, its component and parameter-binding sources rewritten
-//                               to the entries below (source_rewrite.hpp), all else as it was;
-//   resources/<name>            each distinct FMU and .ssv once, sorted by entry name; <name> is
+// SSP 1.0 package, so that a study is shared as one file that other SSP tools import as it is.
+// The package holds, in this order:
+//   SystemStructure.ssd         the .ssd, its sources (of components, parameter bindings and
+//                               mappings, signal dictionaries) rewritten to the entries below
+//                               (source_rewrite.hpp), its annotations made portable
+//                               (package_annotations.hpp: OMSimulator's org.openmodelica
+//                               annotation added, step multiples moved from the components to
+//                               their system), all else as it was;
+//   resources/<name>            each distinct FMU, .ssv, .ssm and .ssb once, sorted by entry name; <name> is
 //                               the file's name with characters outside [A-Za-z0-9._-] made '_',
 //                               and a second file of the same name becomes <stem>_2<ext>, ...
 // written deterministically (zip_writer.hpp): the same inputs give the same bytes. The .ssd is
