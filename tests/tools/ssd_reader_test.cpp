@@ -237,6 +237,21 @@ TEST(SsdReader, aNestedComponentIsNamedByItsPath) {
   EXPECT_EQ(s.components[1].name, "d");
 }
 
+TEST(SsdReader, AnnotationsOfAnyVendorAndADefaultExperimentInsideANestedSystemAreSkipped) {
+  const SystemStructure s = parseSystemStructure(
+      ssd("<ssd:Elements><ssd:System name='sub'><ssd:Elements>" + component("c") +
+              "</ssd:Elements><ssd:DefaultExperiment startTime='5' stopTime='9'/><ssd:Annotations>"
+              "<ssc:Annotation type='org.openmodelica'><oms:Annotations xmlns:oms='urn:oms'/></ssc:Annotation>"
+              "</ssd:Annotations></ssd:System></ssd:Elements>",
+          "<ssd:DefaultExperiment startTime='0' stopTime='2'/>"),
+      "/work/systems/test.ssd");
+  ASSERT_EQ(s.components.size(), 1u);
+  EXPECT_EQ(s.components[0].name, "sub.c");
+  ASSERT_TRUE(s.defaultExperiment);
+  EXPECT_EQ(s.defaultExperiment->startTime, 0.0);  // the root's: SSP 1.0 has no other
+  EXPECT_EQ(s.defaultExperiment->stopTime, 2.0);
+}
+
 TEST(SsdReader, aConnectionKeepsItsTransformationInItsStage) {
   const std::string body =
       "<ssd:Elements>" +
