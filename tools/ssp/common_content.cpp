@@ -1,18 +1,8 @@
 #include "tools/ssp/common_content.hpp"
 
-#include <algorithm>
+#include "tools/ssp/find_by_name.hpp"
 
 namespace flexarm::ssp {
-namespace {
-
-template <typename Range>
-auto findByName(const Range& range, std::string_view name) -> decltype(&*range.begin()) {
-  const auto it = std::find_if(range.begin(), range.end(),
-                               [&](const auto& item) { return item.name == name; });
-  return it == range.end() ? nullptr : &*it;
-}
-
-}  // namespace
 
 const int* EnumerationDefinition::valueOf(std::string_view item) const {
   for (const auto& [itemName, value] : items) {

@@ -38,14 +38,6 @@ const Connector* findConnector(const std::vector<Connector>& connectors, std::st
   return nullptr;
 }
 
-// Integer and Enumeration share FMI 2.0's fmi2Integer; other types must be equal.
-bool typesFit(ConnectorType a, ConnectorType b) {
-  const auto integral = [](ConnectorType t) {
-    return t == ConnectorType::Integer || t == ConnectorType::Enumeration;
-  };
-  return a == b || (integral(a) && integral(b));
-}
-
 // Which way a value passes an end of a connection (SSP 1.0 section 5.3.2).
 enum class Side { Gives, Takes, Either };
 

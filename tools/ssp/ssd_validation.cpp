@@ -20,14 +20,6 @@ bool canStart(const ConnectionEnd& end, ConnectorKind kind) {
 
 bool canEnd(const ConnectionEnd& end, ConnectorKind kind) { return !canStart(end, kind); }
 
-// Integer and Enumeration values are both fmi2Integer (FMI 2.0 section 2.1.7).
-bool typesFit(ConnectorType a, ConnectorType b) {
-  const auto integral = [](ConnectorType t) {
-    return t == ConnectorType::Integer || t == ConnectorType::Enumeration;
-  };
-  return a == b || (integral(a) && integral(b));
-}
-
 std::string describeOwner(const ConnectionEnd& end) {
   return end.isSystem() ? std::string("the system") : "component '" + end.element + "'";
 }

@@ -1,20 +1,10 @@
 #include "tools/ssp/system_structure.hpp"
 
-#include <algorithm>
 #include <type_traits>
 
+#include "tools/ssp/find_by_name.hpp"
+
 namespace flexarm::ssp {
-namespace {
-
-template <typename Range>
-auto findByName(const Range& range, std::string_view name) -> decltype(&*range.begin()) {
-  const auto it = std::find_if(range.begin(), range.end(),
-                               [&](const auto& item) { return item.name == name; });
-  return it == range.end() ? nullptr : &*it;
-}
-
-}  // namespace
-
 std::string_view toString(ConnectorKind kind) {
   switch (kind) {
     case ConnectorKind::Input:
@@ -29,6 +19,11 @@ std::string_view toString(ConnectorKind kind) {
       return "inout";
   }
   return "unknown";
+}
+
+bool typesFit(ConnectorType a, ConnectorType b) {
+  const auto integral = [](ConnectorType t) { return t == ConnectorType::Integer || t == ConnectorType::Enumeration; };
+  return a == b || (integral(a) && integral(b));
 }
 
 std::string_view toString(ConnectorType type) {

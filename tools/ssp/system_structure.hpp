@@ -28,6 +28,9 @@ enum class ConnectorType { Real, Integer, Boolean, String, Enumeration };
 
 std::string_view toString(ConnectorKind kind);  // the XML spelling: "calculatedParameter", ...
 std::string_view toString(ConnectorType type);  // "Real", ...
+// Whether a connection may join the two types: equal, or Integer and Enumeration, which are both
+// fmi2Integer (FMI 2.0 section 2.1.7).
+bool typesFit(ConnectorType a, ConnectorType b);
 
 struct Connector {
   std::string name;
