@@ -189,6 +189,14 @@ const std::vector<BrokenCopy>& brokenCopies() {
       {"BinaryThatIsNoSharedLibrary", "Dahlquist", "the binary loads (2.3)",
        [](Entries& e) { e.at("binaries/linux64/Dahlquist.so") = "this is not a shared library\n"; },
        {"binary-loadable"}},
+      {"LinuxLibraryUnderAnotherName", "Dahlquist",
+       "the shared library is named after the modelIdentifier (3.3.1, 4.3.1): an importer on linux64 loads "
+       "Dahlquist.so, and the platform folder holds another",
+       [](Entries& e) {
+         e["binaries/linux64/dahlquist_model.so"] = e.at("binaries/linux64/Dahlquist.so");
+         e.erase("binaries/linux64/Dahlquist.so");
+       },
+       {"binary-present"}},
   };
   return copies;
 }
@@ -255,13 +263,14 @@ TEST(BrokenReferenceFmus, AnEncryptedEntryIsTheEncryptionRule) {
   EXPECT_EQ(errorRules(report), Rules{"archive-encryption"}) << shown(report);
 }
 
-TEST(BrokenReferenceFmus, WithoutItsLinuxBinaryButWithItsSourcesAnFmuIsOnlyWarnedOf) {
+TEST(BrokenReferenceFmus, WithoutItsBinariesButWithItsSourcesAnFmuIsOnlyWarnedOf) {
   // 2.3: "An FMU implementation may be distributed in source code and/or in binary format": valid,
   // but flexarm runs linux64 binaries only, so the runtime stage is skipped and said so.
   if (!fs::is_regular_file(referenceFmu("Dahlquist"))) GTEST_SKIP() << "no Reference FMU Dahlquist";
   ScratchFolder scratch;
   Entries entries = entriesOf("Dahlquist");
-  entries.erase("binaries/linux64/Dahlquist.so");
+  std::erase_if(entries, [](const auto& entry) { return entry.first.rfind("binaries/", 0) == 0; });
+  ASSERT_TRUE(entries.count("sources/model.c"));
   const CheckReport report = checkFmu(buildFmu(scratch.path() / "sources_only.fmu", entries));
   EXPECT_EQ(report.errors(), 0u) << shown(report);
   EXPECT_EQ(report.rules(Severity::Warning), Rules{"binary-present"}) << shown(report);
@@ -269,6 +278,24 @@ TEST(BrokenReferenceFmus, WithoutItsLinuxBinaryButWithItsSourcesAnFmuIsOnlyWarne
                       "binary and runtime: skipped: no binaries/linux64/Dahlquist.so"),
             report.stages.end())
       << shown(report);
+}
+
+TEST(BrokenReferenceFmus, ALibraryUnderAnotherNameIsNamedInTheError) {
+  if (!fs::is_regular_file(referenceFmu("Dahlquist"))) GTEST_SKIP() << "no Reference FMU Dahlquist";
+  ScratchFolder scratch;
+  Entries entries = entriesOf("Dahlquist");
+  entries["binaries/linux64/libDahlquist.so"] = entries.at("binaries/linux64/Dahlquist.so");
+  entries.erase("binaries/linux64/Dahlquist.so");
+  const CheckReport report = checkFmu(buildFmu(scratch.path() / "renamed.fmu", entries));
+  EXPECT_EQ(errorRules(report), Rules{"binary-present"}) << shown(report);
+  const auto f = std::find_if(report.findings.begin(), report.findings.end(),
+                              [](const Finding& x) { return x.rule == "binary-present"; });
+  ASSERT_NE(f, report.findings.end());
+  EXPECT_EQ(f->location, "entry 'binaries/linux64/Dahlquist.so'");
+  EXPECT_NE(f->message.find("though binaries/linux64/ holds the shared library 'libDahlquist.so': an importer on "
+                            "linux64 loads the library the modelIdentifier names"),
+            std::string::npos)
+      << f->message;
 }
 
 TEST(BrokenReferenceFmus, ASharedValueReferenceIsAnAliasAndOnlyAWarning) {

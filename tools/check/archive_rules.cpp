@@ -53,6 +53,20 @@ std::string binaryEntryName(const std::string& modelIdentifier) {
   return importer::hostBinaryEntryName(modelIdentifier);
 }
 
+std::vector<std::string> hostSharedLibraries(const std::vector<importer::ArchiveEntry>& entries) {
+  const std::string folder = std::string(importer::kPlatformFolder) + "/";
+  const std::string_view suffix = importer::kSharedLibrarySuffix;
+  std::vector<std::string> libraries;
+  for (const importer::ArchiveEntry& e : entries) {
+    if (e.kind != importer::ArchiveEntryKind::File || e.name.rfind(folder, 0) != 0) continue;
+    const std::string file = e.name.substr(folder.size());
+    if (file.find('/') == std::string::npos && file.size() > suffix.size() &&
+        file.compare(file.size() - suffix.size(), suffix.size(), suffix) == 0)
+      libraries.push_back(file);
+  }
+  return libraries;
+}
+
 std::vector<Finding> checkBinariesPresent(const md::ModelDescription& d,
                                           const std::vector<importer::ArchiveEntry>& entries) {
   // 2.3: "An FMU implementation may be distributed in source code and/or in binary format", so a
@@ -62,22 +76,36 @@ std::vector<Finding> checkBinariesPresent(const md::ModelDescription& d,
            (e.name.rfind("sources/", 0) == 0 ||
             (e.name.rfind("binaries/", 0) == 0 && e.name.rfind(importer::kPlatformFolder, 0) != 0));
   });
+  const std::vector<std::string> libraries = hostSharedLibraries(entries);
   std::vector<Finding> findings;
   auto require = [&](const char* interface, const std::string& identifier) {
     const std::string name = binaryEntryName(identifier);
     if (hasFileEntry(entries, name)) return;
     const std::string missing = std::string("is missing: the FMU declares ") + interface + " with modelIdentifier '" +
                                 identifier + "', which names its shared library";
-    if (otherImplementation)
+    if (!libraries.empty()) {
+      // The platform is there, but under another name: "modelIdentifier is also used as name of
+      // the static library or DLL/SharedObject" (3.3.1, 4.3.1), and an importer looks for no other.
+      std::string found;
+      for (const std::string& library : libraries) found += (found.empty() ? "'" : ", '") + library + "'";
+      findings.push_back(errorFinding("binary-present", "2.3", entryLocation(name),
+                                      missing + ", though " + std::string(importer::kPlatformFolder) +
+                                          "/ holds the shared library " + found + ": an importer on " +
+                                          std::string(importer::kHostPlatform) +
+                                          " loads the library the modelIdentifier names (\"modelIdentifier is also "
+                                          "used as name of the static library or DLL/SharedObject\") and cannot load "
+                                          "this FMU"));
+    } else if (otherImplementation) {
       findings.push_back(warningFinding(
           "binary-present", "2.3", entryLocation(name),
           missing + " (a warning: the archive holds sources or binaries of another platform, which the standard "
                     "allows, but this flexarm runs " + std::string(importer::kHostPlatform) +
                     " binaries only and cannot run or check this FMU's runtime)"));
-    else
+    } else {
       findings.push_back(errorFinding("binary-present", "2.3", entryLocation(name),
                                       missing + ", and the archive holds no other implementation (no sources, no "
                                                 "binaries): the FMU implements none of the functions it must"));
+    }
   };
   if (d.coSimulation) require("CoSimulation", d.coSimulation->modelIdentifier);
   if (d.modelExchange && (!d.coSimulation || d.modelExchange->modelIdentifier != d.coSimulation->modelIdentifier))

@@ -11,9 +11,11 @@
 //   model-description-present  modelDescription.xml at the top level ("required file")
 //   binary-present      the binary of this program's platform (binaries/linux64/<modelIdentifier>.so
 //                       on x86-64 Linux, tools/importer/platform.hpp) for every declared interface; an
-//                       error when the archive holds no other implementation (no sources, no
-//                       binaries of another platform), else a warning ("An FMU implementation may
-//                       be distributed in source code and/or in binary format")
+//                       error when the platform's folder holds shared libraries but not that one
+//                       (an importer there fails to load the FMU) or when the archive holds no
+//                       other implementation (no sources, no binaries of another platform), else a
+//                       warning ("An FMU implementation may be distributed in source code and/or in
+//                       binary format")
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -33,6 +35,9 @@ bool hasFileEntry(const std::vector<importer::ArchiveEntry>& entries, const std:
 
 // "binaries/linux64/<id>.so" (this program's platform folder).
 std::string binaryEntryName(const std::string& modelIdentifier);
+
+// The shared libraries directly in this program's platform folder ("Other.so"), in archive order.
+std::vector<std::string> hostSharedLibraries(const std::vector<importer::ArchiveEntry>& entries);
 
 std::vector<Finding> checkBinariesPresent(const md::ModelDescription& description,
                                           const std::vector<importer::ArchiveEntry>& entries);
