@@ -57,10 +57,13 @@ void checkRoot(const ModelDescription& d, Report& r) {
 }
 
 void checkInterfaces(const ModelDescription& d, Report& r) {
-  if (!d.coSimulation) {
-    r.error("co-simulation-present", "4.3.1", "fmiModelDescription",
-            "no CoSimulation element: the FMU cannot be used for co-simulation");
-  } else if (!isCIdentifier(d.coSimulation->modelIdentifier)) {
+  // fmi2ModelDescription.xsd on ModelExchange and CoSimulation: "At least one of the elements must
+  // be present". A Model Exchange FMU without CoSimulation is an FMI 2.0 FMU like any other.
+  if (!d.coSimulation && !d.modelExchange) {
+    r.error("interface-present", "2.2.1", "fmiModelDescription",
+            "neither ModelExchange nor CoSimulation: \"At least one of the elements must be present\" "
+            "(fmi2ModelDescription.xsd), for they say which functions the FMU implements");
+  } else if (d.coSimulation && !isCIdentifier(d.coSimulation->modelIdentifier)) {
     r.error("model-identifier", "4.3.1", "CoSimulation",
             "modelIdentifier " + quoted(d.coSimulation->modelIdentifier) +
                 " is not a C identifier ([A-Za-z_][A-Za-z0-9_]*); it names the binary and prefixes the C functions");

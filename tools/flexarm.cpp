@@ -8,7 +8,9 @@
 // progress bar (on a terminal only) to stderr; an error is exactly one line on stderr,
 // "flexarm: <message>", with exit status 1; an interrupted run exits with 130. `check` prints its
 // report on stdout and exits with 1 when a finding is an error.
+#include <algorithm>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <exception>
 #include <iostream>
@@ -18,6 +20,7 @@
 
 #include "common/error.hpp"
 #include "tools/check/check_fmu.hpp"
+#include "tools/check/termination_guard.hpp"
 #include "tools/importer/fmu_package.hpp"
 #include "tools/master/cli.hpp"
 #if defined(FLEXARM_WITH_REPORT)
@@ -115,9 +118,24 @@ int checkCommand(const CheckCommand& command) {
   options.strict = command.strict;
   if (command.tolerance) options.comparison.bandFraction = *command.tolerance;
   if (command.maxOutsideFraction) options.comparison.maxOutsideFraction = *command.maxOutsideFraction;
-  if (command.timeoutSeconds)
-    options.timeout = std::chrono::milliseconds(static_cast<long long>(*command.timeoutSeconds * 1000.0));
-  const flexarm::check::CheckReport report = flexarm::check::checkFmu(command.fmu, options);
+  const auto milliseconds = [](double seconds) {
+    return std::chrono::milliseconds(static_cast<long long>(std::min(seconds, 1e9) * 1000.0));
+  };
+  if (command.timeoutSeconds) options.timeout = milliseconds(*command.timeoutSeconds);
+  if (command.probeTimeoutSeconds) options.probeTimeout = milliseconds(*command.probeTimeoutSeconds);
+  if (command.budgetSeconds) options.budget = milliseconds(*command.budgetSeconds);
+  flexarm::check::CheckReport report;
+  try {
+    report = flexarm::check::checkFmu(command.fmu, options);
+  } catch (const flexarm::check::CheckInterrupted& interrupted) {
+    // Everything is cleaned up; end by the signal, as the program would have without the check's
+    // guard (the shell sees 128 + its number).
+    std::fflush(stdout);
+    std::fprintf(stderr, "flexarm: %s\n", interrupted.what());
+    std::signal(interrupted.signalNumber(), SIG_DFL);
+    std::raise(interrupted.signalNumber());
+    return 128 + interrupted.signalNumber();
+  }
   std::fputs(flexarm::check::formatCheckReport(report).c_str(), stdout);
   return report.passed() ? 0 : 1;
 }

@@ -1,9 +1,11 @@
 # tests/check/: `flexarm check` (tools/check) and the cross-check sets (tools/crosscheck), with the
-# project's FMUs, the third-party-style Dahlquist FMUs of tests/data and the rogue variants built
-# here (rogue/rogue_dahlquist.c: one broken runtime rule each).
+# project's FMUs, the third-party-style Dahlquist FMUs of tests/data, the rogue variants built
+# here (rogue/rogue_dahlquist.c: one broken runtime rule each) and the Decay FMUs of
+# tests/check_fmus (the checker's own limits: long runs, hangs, Model Exchange, near restores).
 if(NOT TARGET flexarm_test_fmus)
   add_subdirectory(${PROJECT_SOURCE_DIR}/tests/data ${CMAKE_BINARY_DIR}/tests/data)
 endif()
+add_subdirectory(${PROJECT_SOURCE_DIR}/tests/check_fmus ${CMAKE_BINARY_DIR}/tests/check_fmus)
 
 set(flexarm_rogue_fmu_dir ${CMAKE_CURRENT_BINARY_DIR}/rogue_fmus)
 add_custom_target(flexarm_rogue_fmus)
@@ -51,6 +53,7 @@ flexarm_add_rogue_fmu(rogue_crashes_on_early_step DEFINES ROGUE_CRASHES_ON_EARLY
 flexarm_add_rogue_fmu(rogue_hangs_on_early_exit DEFINES ROGUE_HANGS_ON_EARLY_EXIT)
 flexarm_add_rogue_fmu(rogue_discards_after_one_second DEFINES ROGUE_DISCARDS_AFTER_ONE_SECOND)
 flexarm_add_rogue_fmu(rogue_computes_on_read DEFINES ROGUE_COMPUTES_ON_READ)
+flexarm_add_rogue_fmu(rogue_logs_under_model_identifier DEFINES ROGUE_LOGS_UNDER_MODEL_IDENTIFIER)
 
 # The Modelica Association's Reference FMUs, read where they are (never copied into the project);
 # the tests that use them skip with a message when the folder is absent.
@@ -60,6 +63,7 @@ set(flexarm_check_test_definitions
   "FLEXARM_REFERENCE_FMU_DIR=\"${FLEXARM_REFERENCE_FMU_DIR}\""
   "FLEXARM_TEST_FMU_DIR=\"${FLEXARM_TEST_FMU_DIR}\""
   "FLEXARM_ROGUE_FMU_DIR=\"${flexarm_rogue_fmu_dir}\""
+  "FLEXARM_CHECK_FMU_DIR=\"${FLEXARM_CHECK_FMU_DIR}\""
   "FLEXARM_FMU_STAGING_DIR=\"${FLEXARM_FMU_STAGING_DIR}\""
   "FLEXARM_CROSSCHECK_DIR=\"${FLEXARM_CROSSCHECK_DIR}\""
   "FLEXARM_TEST_DAHLQUIST_GUID=\"${FLEXARM_TEST_DAHLQUIST_GUID}\""
@@ -72,7 +76,7 @@ function(flexarm_add_check_test name)
   flexarm_add_test(${name} SOURCES ${name}.cpp ${ARG_SOURCES} LIBS flexarm_check ${ARG_LIBS} LABELS check)
   target_compile_definitions(${name} PRIVATE ${flexarm_check_test_definitions})
   if(ARG_FMUS)
-    add_dependencies(${name} flexarm_test_fmus flexarm_rogue_fmus flexarm_crosscheck_files)
+    add_dependencies(${name} flexarm_test_fmus flexarm_rogue_fmus flexarm_check_fmus flexarm_crosscheck_files)
     get_property(project_fmus GLOBAL PROPERTY FLEXARM_FMUS)
     foreach(id ${project_fmus})
       add_dependencies(${name} ${id}_fmu)
@@ -103,3 +107,6 @@ flexarm_add_check_test(broken_reference_fmus_test SOURCES ${PROJECT_SOURCE_DIR}/
 # tests/master/subprocess.hpp brings the master's test paths along.
 target_compile_definitions(check_executable_test PRIVATE
   "FLEXARM_MASTER_TEST_FMU_DIR=\"${FLEXARM_MASTER_TEST_FMU_DIR}\"" "FLEXARM_SCENARIO_DIR=\"${FLEXARM_SCENARIO_DIR}\"")
+flexarm_add_check_test(runtime_stages_test FMUS)
+flexarm_add_check_test(model_exchange_drive_test FMUS)
+flexarm_add_check_test(row_difference_test)

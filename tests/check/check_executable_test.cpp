@@ -1,8 +1,13 @@
 // `flexarm check` as a program: its report on stdout, exit status 0 without errors and 1 with any,
-// and one line on stderr when its own inputs are unusable.
+// and one line on stderr when its own inputs are unusable; its memory bounded whatever the step
+// count, and nothing of it left behind (folder or process) when it is stopped.
 #include <gtest/gtest.h>
+#include <signal.h>
 
+#include <chrono>
 #include <filesystem>
+#include <fstream>
+#include <thread>
 
 #include "check_test_support.hpp"
 #include "tests/master/subprocess.hpp"
@@ -13,6 +18,7 @@ namespace {
 
 using testing::crossCheckFile;
 using testing::dataFmu;
+using testing::decayFmu;
 using testing::projectFmu;
 using testing::ScratchFolder;
 
@@ -126,12 +132,125 @@ TEST(CheckExecutable, AnEnvironmentSchemaFolderWithoutTheSchemaIsPassedOverAndTh
       << line;
 }
 
+// ---- Bounded memory, and clean ends ------------------------------------------------------------
+
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+
+TEST(CheckExecutable, AMillionStepsTakeLessThan200MebibytesInAll) {
+  // The peak resident set of the checker and of every child it waited for (wait4). Kept whole,
+  // the rows of the four runs of 10^6 steps alone would take more than 300 MiB.
+  ScratchFolder scratch;
+  flexarm::testing::ChildProcess child({FLEXARM_EXECUTABLE, "check", decayFmu("decay_million_steps").string()},
+                                       scratch.path());
+  const auto result = child.wait();
+  EXPECT_EQ(result.exitStatus, 0) << result.standardOutput << result.standardError;
+  EXPECT_NE(result.standardOutput.find("master drive (set the inputs of t_k, read, step): 1000001 rows"),
+            std::string::npos)
+      << result.standardOutput;
+  EXPECT_GT(result.peakKibibytes, 0);
+  EXPECT_LT(result.peakKibibytes, 200 * 1024) << "peak resident set " << result.peakKibibytes << " KiB";
+}
+
+// The processes whose environment holds FLEXARM_CHECK_TEST_MARKER=marker: the checker and every
+// process it started inherit it.
+std::vector<int> processesMarkedWith(const std::string& marker) {
+  const std::string entry = "FLEXARM_CHECK_TEST_MARKER=" + marker;
+  std::vector<int> found;
+  std::error_code ignored;
+  for (const auto& process : fs::directory_iterator("/proc", ignored)) {
+    const std::string name = process.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::ifstream in(process.path() / "environ", std::ios::binary);
+    const std::string environment((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::string status;
+    std::ifstream stat(process.path() / "stat");
+    std::getline(stat, status);
+    const bool zombie = status.find(") Z ") != std::string::npos;
+    if (!zombie && environment.find(entry + '\0') != std::string::npos) found.push_back(std::stoi(name));
+  }
+  return found;
+}
+
+std::vector<fs::path> checkFolders(const fs::path& temporary) {
+  std::vector<fs::path> folders;
+  for (const auto& e : fs::directory_iterator(temporary))
+    if (e.path().filename().string().rfind("flexarm-check-", 0) == 0) folders.push_back(e.path());
+  return folders;
+}
+
+template <typename Condition>
+bool within(std::chrono::milliseconds wait, Condition&& condition) {
+  const auto end = std::chrono::steady_clock::now() + wait;
+  while (std::chrono::steady_clock::now() < end) {
+    if (condition()) return true;
+    std::this_thread::sleep_for(20ms);
+  }
+  return condition();
+}
+
+// `flexarm check` on an FMU whose every probe hangs for 30 s, stopped by `signal` once a probe
+// hangs; its temporary folder in a TMPDIR of the test's own, its processes marked.
+struct StoppedCheck {
+  flexarm::testing::ProcessResult result;
+  std::vector<fs::path> foldersLeft;
+  std::vector<int> processesLeft;
+};
+
+StoppedCheck stopCheckWith(int signal, const fs::path& scratch) {
+  const fs::path temporary = scratch / "tmp";
+  fs::create_directories(temporary);
+  const std::string marker = std::to_string(::getpid()) + "-" + std::to_string(signal);
+  flexarm::testing::ChildOptions options;
+  options.environment = {{"TMPDIR", temporary.string()}, {"FLEXARM_CHECK_TEST_MARKER", marker}};
+  flexarm::testing::ChildProcess child(
+      {FLEXARM_EXECUTABLE, "check", decayFmu("decay_hangs_on_forbidden_calls").string(), "--probe-timeout", "30"},
+      scratch, options);
+  // The FMU is extracted and a child runs; the drives take well under a second, then a probe hangs.
+  EXPECT_TRUE(within(20s, [&] { return !checkFolders(temporary).empty() && processesMarkedWith(marker).size() >= 2; }));
+  std::this_thread::sleep_for(1500ms);
+  child.signal(signal);
+  StoppedCheck stopped;
+  stopped.result = child.wait();
+  within(3s, [&] { return processesMarkedWith(marker).empty(); });
+  stopped.processesLeft = processesMarkedWith(marker);
+  stopped.foldersLeft = checkFolders(temporary);
+  return stopped;
+}
+
+TEST(CheckExecutable, SigtermEndsTheCheckWithoutLeavingAFolderOrAProcess) {
+  ScratchFolder scratch;
+  const StoppedCheck stopped = stopCheckWith(SIGTERM, scratch.path());
+  EXPECT_EQ(stopped.result.signal, SIGTERM) << stopped.result.standardError;
+  EXPECT_NE(stopped.result.standardError.find("flexarm: the check was stopped by signal 15"), std::string::npos)
+      << stopped.result.standardError;
+  EXPECT_TRUE(stopped.foldersLeft.empty()) << stopped.foldersLeft.front();
+  EXPECT_TRUE(stopped.processesLeft.empty()) << "process " << stopped.processesLeft.front() << " lives on";
+}
+
+TEST(CheckExecutable, SigintEndsTheCheckWithoutLeavingAFolderOrAProcess) {
+  ScratchFolder scratch;
+  const StoppedCheck stopped = stopCheckWith(SIGINT, scratch.path());
+  EXPECT_EQ(stopped.result.signal, SIGINT) << stopped.result.standardError;
+  EXPECT_TRUE(stopped.foldersLeft.empty()) << stopped.foldersLeft.front();
+  EXPECT_TRUE(stopped.processesLeft.empty()) << "process " << stopped.processesLeft.front() << " lives on";
+}
+
+TEST(CheckExecutable, WhenTheCheckerIsKilledItsChildDiesWithIt) {
+  // SIGKILL runs no code of the checker: its folder stays, but the hanging child must not.
+  ScratchFolder scratch;
+  const StoppedCheck stopped = stopCheckWith(SIGKILL, scratch.path());
+  EXPECT_EQ(stopped.result.signal, SIGKILL);
+  EXPECT_TRUE(stopped.processesLeft.empty()) << "process " << stopped.processesLeft.front() << " lives on";
+}
+
 TEST(CheckExecutable, TheHelpNamesEveryStageAndStrict) {
   ScratchFolder scratch;
   const auto result = master::testing::runFlexarm({"check", "--help"}, scratch.path());
   EXPECT_EQ(result.exitStatus, 0);
   for (const char* stage : {"archive", "description", "binary", "runtime", "comparison", "--strict",
-                            "FLEXARM_FMI2_SCHEMA_DIR", "after-step"})
+                            "FLEXARM_FMI2_SCHEMA_DIR", "after-step", "Model Exchange", "--timeout", "--probe-timeout",
+                            "--budget"})
     EXPECT_NE(result.standardOutput.find(stage), std::string::npos) << stage;
 }
 

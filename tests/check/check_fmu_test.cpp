@@ -155,9 +155,18 @@ TEST(CheckFmu, AnFmi1DescriptionIsTheVersionRuleAlone) {
   EXPECT_EQ(report.findings.size(), 1u);
 }
 
-TEST(CheckFmu, AModelExchangeOnlyFmuLacksCoSimulation) {
+TEST(CheckFmu, AModelExchangeDescriptionOverACoSimulationBinaryLacksTheModelExchangeFunctions) {
+  // Declaring ModelExchange alone is valid FMI 2.0; this binary, though, is the co-simulation
+  // Dahlquist's and exports none of the functions of section 3.2.
   const CheckReport report = checkFmu(dataFmu("dahlquist_model_exchange_only"));
-  EXPECT_EQ(errorRules(report), Rules{"co-simulation-present"}) << shown(report);
+  EXPECT_EQ(errorRules(report), Rules{"required-functions"}) << shown(report);
+  const Finding* f = findingOf(report, "required-functions", "binaries/linux64/dahlquist.so");
+  ASSERT_NE(f, nullptr) << shown(report);
+  EXPECT_NE(f->message.find("does not export fmi2EnterEventMode, fmi2NewDiscreteStates"), std::string::npos)
+      << f->message;
+  EXPECT_NE(f->message.find("a Model Exchange FMU must export every function of sections 2.1 and 3.2"),
+            std::string::npos)
+      << f->message;
 }
 
 TEST(CheckFmu, AnFmuWithoutItsBinaryIsTheBinaryRule) {
@@ -188,6 +197,23 @@ TEST(CheckFmu, ANullLogCategoryIsAnError) {
 TEST(CheckFmu, AnFmuThatAcceptsAnyGuidFailsTheGuidRule) {
   const CheckReport report = checkFmu(rogueFmu("rogue_accepts_any_guid"));
   EXPECT_EQ(errorRules(report), Rules{"guid-refused"}) << shown(report);
+  EXPECT_TRUE(hasStage(report, "with {00000000-0000-0000-0000-0000flexarm0} returns an instance: not refused"))
+      << shown(report);
+}
+
+TEST(CheckFmu, AnExperimentTooLongToRunIsAnInfoNotAnError) {
+  // 3 s in steps of 1e-10 s: 3e10 steps, beyond the checker's 1e8; the DefaultExperiment is a
+  // suggestion to the importer (2.2.5), so the FMU broke nothing.
+  ScratchFolder scratch;
+  auto entries = bangBangEntries();
+  entries["modelDescription.xml"] =
+      replaced(entries["modelDescription.xml"], "stepSize=\"0.001\"", "stepSize=\"1e-10\"");
+  const CheckReport report = checkFmu(buildFmu(scratch.path() / "long.fmu", entries));
+  EXPECT_EQ(report.errors(), 0u) << shown(report);
+  const Finding* f = findingOf(report, "default-experiment", "DefaultExperiment");
+  ASSERT_NE(f, nullptr) << shown(report);
+  EXPECT_EQ(f->severity, Severity::Info);
+  EXPECT_TRUE(hasStage(report, "runtime: not run: no experiment to run")) << shown(report);
 }
 
 TEST(CheckFmu, AStateThatIsNotRestoredBreaksTheRoundTripAndTheSerialisedCopy) {
@@ -209,16 +235,16 @@ TEST(CheckFmu, ACrashOnAForbiddenCallIsAWarningOfThatProbeThatSaysItCrashed) {
       << f->message;
 }
 
-TEST(CheckFmu, AHangOnAForbiddenCallIsStoppedAtTheTimeoutAndIsAWarning) {
+TEST(CheckFmu, AHangOnAForbiddenCallIsStoppedAtTheProbeTimeoutAndIsAWarning) {
   CheckOptions options;
-  options.timeout = std::chrono::seconds(2);
+  options.probeTimeout = std::chrono::seconds(2);
   const CheckReport report = checkFmu(rogueFmu("rogue_hangs_on_early_exit"), options);
   EXPECT_EQ(report.errors(), 0u) << shown(report);
   EXPECT_EQ(report.rules(Severity::Warning), Rules{"forbidden-call"}) << shown(report);
   const Finding* f =
       findingOf(report, "forbidden-call", "fmi2ExitInitializationMode without fmi2EnterInitializationMode");
   ASSERT_NE(f, nullptr) << shown(report);
-  EXPECT_EQ(f->message.rfind("did not finish within 2 s on the call", 0), 0u) << f->message;
+  EXPECT_EQ(f->message.rfind("did not return within 2 s on the call", 0), 0u) << f->message;
 }
 
 // ---- Reading must not change what the FMU computes (read_independence.hpp) ---------------------

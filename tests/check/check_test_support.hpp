@@ -3,6 +3,7 @@
 // archives, and the error rules of a report.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -32,6 +33,8 @@ inline fs::path projectFmu(const std::string& id) { return fmuIn(FLEXARM_FMU_OUT
 inline fs::path dataFmu(const std::string& name) { return fmuIn(FLEXARM_TEST_FMU_DIR, name); }
 // The rogue Dahlquist variants of tests/check/rogue.
 inline fs::path rogueFmu(const std::string& name) { return fmuIn(FLEXARM_ROGUE_FMU_DIR, name); }
+// The Decay FMUs of tests/check_fmus: "decay", "decay_model_exchange", ...
+inline fs::path decayFmu(const std::string& name) { return fmuIn(FLEXARM_CHECK_FMU_DIR, name); }
 // A file of the build's cross-check set of a project FMU: crossCheckFile("FlexibleArm", "_ref.csv").
 inline fs::path crossCheckFile(const std::string& model, const std::string& suffix) {
   return fs::path(FLEXARM_CROSSCHECK_DIR) / model / (model + suffix);
@@ -82,8 +85,10 @@ class ScratchFolder {
  public:
   ScratchFolder() {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::temp_directory_path() /
-            ("flexarm-check-test-" + std::string(info->test_suite_name()) + "-" + info->name());
+    // A parameterised test's names hold '/': one folder, not a tree that would outlive the test.
+    std::string name = "flexarm-check-test-" + std::string(info->test_suite_name()) + "-" + info->name();
+    std::replace(name.begin(), name.end(), '/', '-');
+    path_ = fs::temp_directory_path() / name;
     fs::remove_all(path_);
     fs::create_directories(path_);
   }

@@ -12,6 +12,9 @@
 //                           make the call, it does not oblige the FMU to refuse it
 //   step-discarded (info)   Stair ends its simulation at t = 9 with fmi2Discard and
 //                           fmi2Terminated = true (4.2.3), which an importer must honour
+//   model-exchange-drive (info)  and as Model Exchange with terminateSimulation = true from
+//                           fmi2NewDiscreteStates at t = 9 (3.2.2)
+// All six declare Model Exchange too, so each also runs the checker's Model Exchange drive.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -38,7 +41,7 @@ const std::map<std::string, FindingCounts>& expectedFindings() {
       {"Dahlquist", {{"warning forbidden-call", 2}}},
       {"Feedthrough", {{"warning dependencies-kind", 8}, {"warning forbidden-call", 1}}},
       {"Resource", {}},
-      {"Stair", {{"info step-discarded", 1}}},
+      {"Stair", {{"info step-discarded", 1}, {"info model-exchange-drive", 1}}},
       {"VanDerPol", {{"warning forbidden-call", 2}}},
   };
   return expected;

@@ -6,6 +6,8 @@
 //   reference times are never counted; a variable fails at 10 % of its samples outside.
 #include "tools/check/result_comparison.hpp"
 
+#include "common/error.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -133,6 +135,24 @@ TEST(ResultComparison, TheLargestDeviationIsTakenAtTheReferenceTimes) {
   const ComparisonResult r = compareWithReference(sampled("y", 4, [](double t) { return t + 0.01 * t * t; }), reference);
   EXPECT_NEAR(r.variables[0].largestDeviation, 0.01, 1e-15);
   EXPECT_EQ(r.variables[0].range, 1.0);
+}
+
+TEST(ResultComparison, RowsFedOneAtATimeResampleAtTheReferenceTimesAsATableWould) {
+  // Result rows (t, y): (0, 0), (0.5, 1), (0.5, 3) (an event: the later row holds from 0.5 on),
+  // (1, 3). At the reference times 0.25, 0.5, 0.75 the result is 0.5 (halfway from 0 to 1), 3 and
+  // 3; against the reference 0.4, 2.5, 3.2 the deviations are 0.1, 0.5 and 0.2.
+  const TimeSeries reference = series("y", {0.25, 0.5, 0.75}, {0.4, 2.5, 3.2});
+  StreamingComparison streaming(reference, {"y"});
+  for (const std::vector<double>& row : std::vector<std::vector<double>>{{0.0, 0.0}, {0.5, 1.0}, {0.5, 3.0}, {1.0, 3.0}})
+    streaming.add(row);
+  EXPECT_EQ(streaming.rows(), 4u);
+  EXPECT_EQ(streaming.lastTime(), 1.0);
+  const ComparisonResult r = streaming.result();
+  ASSERT_EQ(r.variables.size(), 1u);
+  EXPECT_NEAR(r.variables[0].largestDeviation, 0.5, 1e-15);
+  EXPECT_EQ(r.variables[0].samples, 4u);
+  // A row of the wrong width is refused, not misread.
+  EXPECT_THROW(streaming.add(std::vector<double>{1.0}), Error);
 }
 
 TEST(ResultComparison, AnIntegerResultIsResampledWithAZeroOrderHold) {

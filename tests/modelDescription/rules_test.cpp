@@ -66,9 +66,15 @@ TEST(Rules, WarnOfAnEmptyGuidButPassIt) {
   EXPECT_TRUE(passes(findings));
 }
 
-TEST(Rules, RequireACoSimulationElement) {
-  EXPECT_TRUE(reports(findingsAfter([](auto& d) { d.coSimulation.reset(); }), "co-simulation-present",
-                      Severity::Error, "4.3.1"));
+TEST(Rules, RequireAnInterfaceElementButNotCoSimulationInParticular) {
+  // fmi2ModelDescription.xsd: of ModelExchange and CoSimulation "At least one of the elements must
+  // be present"; a Model Exchange FMU alone is valid.
+  EXPECT_TRUE(reports(findingsAfter([](auto& d) { d.coSimulation.reset(); }), "interface-present",
+                      Severity::Error, "2.2.1"));
+  EXPECT_TRUE(passes(findingsAfter([](auto& d) {
+    d.modelExchange = ModelExchangeInterface{d.coSimulation->modelIdentifier};
+    d.coSimulation.reset();
+  })));
 }
 
 TEST(Rules, RequireTheModelIdentifierToBeACIdentifier) {

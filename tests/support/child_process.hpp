@@ -5,6 +5,7 @@
 // TMPDIR and working folder, so that "nothing written outside its temporary folder" is exact).
 #include <fcntl.h>
 #include <spawn.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -25,6 +26,7 @@ namespace flexarm::testing {
 struct ProcessResult {
   int exitStatus = -1;  // the exit code, or -1 when killed by a signal
   int signal = 0;       // the signal that ended it, if any
+  long peakKibibytes = 0;  // the largest resident set of the program and of every child it waited for
   std::string standardOutput;
   std::string standardError;
 };
@@ -69,12 +71,15 @@ class ChildProcess {
   ChildProcess& operator=(const ChildProcess&) = delete;
 
   void signal(int number) { kill(pid_, number); }
+  pid_t pid() const { return pid_; }
 
   ProcessResult wait() {
     int status = 0;
-    waitpid(pid_, &status, 0);
+    struct rusage usage{};
+    wait4(pid_, &status, 0, &usage);
     pid_ = -1;
     ProcessResult result;
+    result.peakKibibytes = usage.ru_maxrss;  // Linux: kibibytes, the largest of it and its waited-for children
     if (WIFEXITED(status)) result.exitStatus = WEXITSTATUS(status);
     if (WIFSIGNALED(status)) result.signal = WTERMSIG(status);
     result.standardOutput = contents(out_);

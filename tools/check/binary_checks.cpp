@@ -6,7 +6,6 @@
 #include "fmi2/fmi2FunctionTypes.h"
 #include "common/error.hpp"
 #include "tools/importer/fmi2_binary.hpp"
-#include "tools/importer/fmi2_functions.hpp"
 #include "tools/importer/shared_library.hpp"
 
 namespace flexarm::check {
@@ -20,7 +19,8 @@ std::string shownString(const char* text) {
 
 }  // namespace
 
-void checkBinary(const std::filesystem::path& binary, const std::string& shownPath, ChildChannel& channel) {
+void checkBinary(const std::filesystem::path& binary, const std::string& shownPath, Fmi2Interface interface,
+                 ChildChannel& channel) {
   channel.progress("dlopen " + shownPath);
   std::optional<importer::SharedLibrary> library;
   try {
@@ -32,14 +32,16 @@ void checkBinary(const std::filesystem::path& binary, const std::string& shownPa
     channel.finding(errorFinding("binary-loadable", "2.3", shownPath, message));
     return;
   }
-  const std::vector<std::string> missing = importer::missingFmi2Functions(*library);
+  const std::vector<std::string> missing = missingFunctions(*library, interface);
   if (!missing.empty()) {
     std::string names;
     for (const std::string& name : missing) names += (names.empty() ? "" : ", ") + name;
     channel.finding(errorFinding("required-functions", "2.3", shownPath,
-                                 "does not export " + names +
-                                     "; a co-simulation FMU must export every function of sections 2.1 and 4.2, "
-                                     "also those of capabilities it does not offer"));
+                                 "does not export " + names + "; " +
+                                     (interface == Fmi2Interface::CoSimulation
+                                          ? "a co-simulation FMU must export every function of sections 2.1 and 4.2"
+                                          : "a Model Exchange FMU must export every function of sections 2.1 and 3.2") +
+                                     ", also those of capabilities it does not offer"));
   }
   if (void* symbol = library->findSymbol("fmi2GetTypesPlatform")) {
     channel.progress("fmi2GetTypesPlatform");

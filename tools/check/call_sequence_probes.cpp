@@ -56,38 +56,45 @@ const char* stateName(ProbeState s) {
   return "";
 }
 
+inline constexpr const char* kProbeInstanceName = "flexarm-check-probe";
+
 // In the child: a fresh instance brought to the probe's state, then the forbidden call.
 void runProbe(const RuntimeTarget& target, const Probe& probe, ChildChannel& channel) {
   const importer::SharedLibrary library(target.binary);
   const importer::Fmi2Functions f = importer::resolveFmi2Functions(library);
-  CheckerCallbacks callbacks("flexarm-check-probe");
+  CheckerCallbacks callbacks(kProbeInstanceName);
   FmuSession session(f, target, callbacks, channel);
+  const auto finish = [&] { reportLogging(callbacks.log(), target.description, channel); };
   const ExperimentPlan& p = target.plan;
-  fmi2Component c = f.instantiate("flexarm-check-probe", fmi2CoSimulation, target.description.guid.c_str(),
-                                  target.resourceUri.c_str(), callbacks.functions(), fmi2False, fmi2False);
-  if (c == nullptr) {
+  // Debug logging on: an FMU that refuses a call usually says why, which the logging rules need.
+  if (!session.instantiate(kProbeInstanceName, true)) {
     channel.finding(infoFinding("forbidden-call", "4.2.4", probe.name, "not probed: fmi2Instantiate returned NULL"));
-    return;
+    return finish();
   }
-  session.adopt(c);
+  fmi2Component c = session.component();
   auto prepared = [&](fmi2Status status, const char* call) {
     if (status == fmi2OK || status == fmi2Warning) return true;
     channel.finding(infoFinding("forbidden-call", "4.2.4", probe.name,
                                 std::string("not probed: preparing it, ") + call + " returned " +
                                     importer::statusName(status)));
+    if (status == fmi2Fatal) session.adopt(nullptr);  // no call at all after fmi2Fatal
     return false;
   };
   const int depth = static_cast<int>(probe.state);
+  channel.progress("fmi2SetupExperiment");
   if (depth >= static_cast<int>(ProbeState::SetUp) &&
       !prepared(f.setupExperiment(c, fmi2False, 0.0, p.startTime, fmi2True, p.stopTime), "fmi2SetupExperiment"))
-    return;
+    return finish();
+  channel.progress("fmi2EnterInitializationMode");
   if (depth >= static_cast<int>(ProbeState::InitializationMode) &&
       !prepared(f.enterInitializationMode(c), "fmi2EnterInitializationMode"))
-    return;
+    return finish();
+  channel.progress("fmi2ExitInitializationMode");
   if (depth >= static_cast<int>(ProbeState::Initialised) &&
       !prepared(f.exitInitializationMode(c), "fmi2ExitInitializationMode"))
-    return;
-  if (depth >= static_cast<int>(ProbeState::Terminated) && !prepared(f.terminate(c), "fmi2Terminate")) return;
+    return finish();
+  channel.progress("fmi2Terminate");
+  if (depth >= static_cast<int>(ProbeState::Terminated) && !prepared(f.terminate(c), "fmi2Terminate")) return finish();
 
   channel.progress(probe.name);
   const fmi2Status status = probe.call(f, c, target);
@@ -100,11 +107,21 @@ void runProbe(const RuntimeTarget& target, const Probe& probe, ChildChannel& cha
                                                "fmi2Error would do (") +
                                        kWhyOnlyAWarning + ")"));
     session.adopt(nullptr);  // no call at all after fmi2Fatal
-    return;
   } else {
     channel.finding(warningFinding("forbidden-call", "4.2.4", probe.name,
                                    "returned " + importer::statusName(status) + " after " + stateName(probe.state) +
                                        ": the FMU does not guard this call (" + kWhyOnlyAWarning + ")"));
+  }
+  session.freeInstance();
+  finish();
+}
+
+// What an importer that made the forbidden call by mistake would suffer.
+std::string consequenceOf(ChildEnd end) {
+  switch (end) {
+    case ChildEnd::Hung: return "a master that made it by mistake would wait for ever";
+    case ChildEnd::Exited: return "a master that made it by mistake would end with it";
+    default: return "a master that made it by mistake would lose its whole process";
   }
 }
 
@@ -163,37 +180,44 @@ std::vector<Probe> forbiddenCallProbes(const md::ModelDescription& d) {
   return probes;
 }
 
-std::vector<Finding> runProbes(const RuntimeTarget& target, const std::vector<Probe>& probes,
-                               std::chrono::milliseconds timeout, std::size_t& refused) {
-  std::vector<Finding> findings;
-  refused = 0;
-  for (const Probe& probe : probes) {
+ProbeResults runProbes(const RuntimeTarget& target, const std::vector<Probe>& probes, const ChildLimits& limits) {
+  ProbeResults results;
+  for (std::size_t i = 0; i < probes.size(); ++i) {
+    const Probe& probe = probes[i];
+    if (std::chrono::steady_clock::now() >= limits.deadline) {
+      for (std::size_t j = i; j < probes.size(); ++j) results.notRun.push_back(probes[j].name);
+      break;
+    }
     const ChildOutcome outcome =
-        runInChild([&](ChildChannel& channel) { runProbe(target, probe, channel); }, timeout);
+        runInChild([&](ChildChannel& channel) { runProbe(target, probe, channel); }, limits);
+    if (outcome.outOfBudget()) {
+      for (std::size_t j = i; j < probes.size(); ++j) results.notRun.push_back(probes[j].name);
+      break;
+    }
+    ++results.run;
+    results.fmuMessages += outcome.fmuMessages;
     for (const Finding& f : outcome.findings) {
       if (f.rule == "probe-refused") {
-        ++refused;
+        ++results.refused;
       } else {
-        appendUnique(findings, {f});
+        appendUnique(results.findings, {f});
       }
     }
-    if (outcome.failure) {
-      if (outcome.lastProgress == probe.name) {
-        // An importer never makes this call; one that did by mistake would lose its process.
-        findings.push_back(warningFinding("forbidden-call", "4.2.4", probe.name,
-                                          *outcome.failure +
-                                              " on the call: a master that made it by mistake would lose its whole "
-                                              "process (a warning: FMI 2.0 section 4.2.4 forbids the importer to "
-                                              "make this call, and the standard does not say what the FMU does "
-                                              "then)"));
-      } else {
-        findings.push_back(errorFinding("call-status", "4.2.4", probe.name,
-                                        "the FMU " + *outcome.failure + " in " + outcome.lastProgress +
-                                            ", a call the standard allows there, while preparing the probe"));
-      }
+    if (!outcome.failure) continue;
+    if (outcome.lastProgress == probe.name) {
+      // An importer never makes this call; the standard does not say what the FMU does then.
+      results.findings.push_back(warningFinding(
+          "forbidden-call", "4.2.4", probe.name,
+          *outcome.failure + " on the call: " + consequenceOf(outcome.end) +
+              " (a warning: FMI 2.0 section 4.2.4 forbids the importer to make this call, and the standard does not "
+              "say what the FMU does then)"));
+    } else {
+      results.findings.push_back(errorFinding("call-status", "4.2.4", probe.name,
+                                              "the FMU " + *outcome.failure + " in " + outcome.lastProgress +
+                                                  ", a call the standard allows there, while preparing the probe"));
     }
   }
-  return findings;
+  return results;
 }
 
 }  // namespace flexarm::check

@@ -4,8 +4,10 @@
 // Reference FMUs'). The table binds the importer: it must not make these calls. It does not
 // oblige the FMU to refuse them, so a probe the FMU does not answer with fmi2Error is a warning
 // "forbidden-call" (robustness beyond the standard: a guarded FMU tells a faulty master at once).
-// Each probe runs on a fresh instance in its own child process (isolation.hpp), so a crash is a
-// finding of that probe alone:
+// Each probe runs on a fresh instance in its own child process (isolation.hpp), with a short time
+// limit of its own (CheckOptions::probeTimeout), so a crash or a hang is one finding of that probe
+// alone and a hanging FMU costs the check that limit per probe; when the check's time budget runs
+// out the remaining probes are not run, and the stage says which:
 //   fmi2DoStep before initialisation          fmi2DoStep in initialisation mode
 //   fmi2GetReal in Instantiated               fmi2ExitInitializationMode without Enter
 //   fmi2EnterInitializationMode twice         fmi2Terminate before initialisation
@@ -16,12 +18,12 @@
 // fmi2OK, fmi2Warning or fmi2Discard, fmi2Fatal, a crash and a hang on the forbidden call itself
 // are all warnings "forbidden-call" whose message says what happened and why it is only a warning;
 // a crash or hang in one of the allowed calls that lead to the probe is an error "call-status".
-#include <chrono>
 #include <functional>
 #include <string>
 #include <vector>
 
 #include "tools/check/fmu_session.hpp"
+#include "tools/check/isolation.hpp"
 
 namespace flexarm::check {
 
@@ -36,9 +38,15 @@ struct Probe {
 // The probes that apply to this FMU.
 std::vector<Probe> forbiddenCallProbes(const md::ModelDescription& description);
 
-// Runs every probe in a child of its own and returns the findings (none when all were refused
-// with fmi2Error). `refused` counts the probes answered with fmi2Error.
-std::vector<Finding> runProbes(const RuntimeTarget& target, const std::vector<Probe>& probes,
-                               std::chrono::milliseconds timeout, std::size_t& refused);
+struct ProbeResults {
+  std::vector<Finding> findings;  // none when every probe was refused with fmi2Error
+  std::size_t run = 0;            // probes run (all, unless the budget ran out)
+  std::size_t refused = 0;        // answered with fmi2Error
+  std::size_t fmuMessages = 0;    // messages the FMU logged in the probes
+  std::vector<std::string> notRun;  // the probes the time budget left out
+};
+
+// Runs every probe in a child of its own.
+ProbeResults runProbes(const RuntimeTarget& target, const std::vector<Probe>& probes, const ChildLimits& limits);
 
 }  // namespace flexarm::check

@@ -6,18 +6,16 @@
 #include "common/error.hpp"
 #include "modelDescription/parser.hpp"
 #include "tools/check/archive_rules.hpp"
-#include "tools/check/platform_binaries.hpp"
 #include "tools/check/binary_checks.hpp"
-#include "tools/check/call_sequence_probes.hpp"
 #include "tools/check/cross_check_files.hpp"
 #include "tools/check/description_checks.hpp"
 #include "tools/check/experiment.hpp"
+#include "tools/check/fmi2_interfaces.hpp"
 #include "tools/check/fmu_session.hpp"
-#include "tools/check/isolation.hpp"
-#include "tools/check/read_independence.hpp"
-#include "tools/check/runtime_checks.hpp"
+#include "tools/check/platform_binaries.hpp"
+#include "tools/check/runtime_stages.hpp"
 #include "tools/check/schema_location.hpp"
-#include "tools/check/state_round_trip.hpp"
+#include "tools/check/termination_guard.hpp"
 #include "tools/importer/archive.hpp"
 #include "tools/importer/resource_uri.hpp"
 #include "tools/importer/temporary_folder.hpp"
@@ -41,13 +39,6 @@ std::string percent(double fraction) {
 }
 
 bool hasErrors(const std::vector<Finding>& findings) { return countFindings(findings, Severity::Error) > 0; }
-
-// The files of the cross-check set the user gave, or found next to the reference.
-struct CrossCheckInputs {
-  std::optional<TimeSeries> reference, inputs;
-  std::optional<ReferenceOptions> options;
-  std::string referenceName, inputName, optionsName;
-};
 
 std::optional<fs::path> sibling(const fs::path& reference, const std::string& suffix) {
   const std::string name = reference.filename().string();
@@ -81,161 +72,6 @@ CrossCheckInputs readCrossCheckInputs(const CheckOptions& o, std::vector<std::st
   return in;
 }
 
-// Runs a child and folds its outcome into the report; a crash or hang is an error of `rule`.
-ChildOutcome runStage(CheckReport& report, const std::string& rule, const std::string& section,
-                      const std::string& location, const std::function<void(ChildChannel&)>& body,
-                      std::chrono::milliseconds timeout) {
-  ChildOutcome outcome = runInChild(body, timeout);
-  appendUnique(report.findings, outcome.findings);
-  if (outcome.failure) {
-    report.findings.push_back(errorFinding(rule, section, location,
-                                           "the FMU " + *outcome.failure +
-                                               (outcome.lastProgress.empty() ? std::string()
-                                                                             : " (in " + outcome.lastProgress + ")")));
-  }
-  return outcome;
-}
-
-// The FMI cross-check comparison of one drive's rows with the reference; the same rule for both
-// drives, so that an FMU passes only when FMPy's and fmusim's way of driving it passes too.
-void compareRun(CheckReport& report, const RuntimeTarget& target, const ChildOutcome& run, DriveMode drive,
-                const CheckOptions& options, const CrossCheckInputs& crossCheck) {
-  if (!crossCheck.reference) return;
-  TimeSeries result;
-  for (const VariableRef& v : target.recorded) result.names.push_back(v.name);
-  result.columns.assign(result.names.size(), {});
-  for (const std::vector<double>& row : run.rows) {
-    if (row.size() != result.names.size() + 1) continue;
-    result.time.push_back(row[0]);
-    for (std::size_t c = 0; c < result.names.size(); ++c) result.columns[c].push_back(row[c + 1]);
-  }
-  ComparisonResult comparison =
-      compareWithReference(result, *crossCheck.reference, interpolationOf(target.recorded), options.comparison);
-  // validate_result(stop_time=...): a run that stopped early fails whatever its samples say.
-  const bool reachedStop = !result.time.empty() && result.time.back() >= target.plan.stopTime;
-  const std::string section = std::string(kCrossCheckSection) + "9.2";
-  const std::string driveName(toString(drive));
-  for (const VariableComparison& v : comparison.variables) {
-    if (v.passed && reachedStop) continue;
-    std::string message = percent(v.fraction) + " of " + std::to_string(v.samples) +
-                          " samples are outside the band (fails at " +
-                          percent(options.comparison.maxOutsideFraction) + ")";
-    if (v.firstOutsideTime) message += "; the first at t = " + formatTime(*v.firstOutsideTime);
-    if (!reachedStop) message = "the run did not reach the stop time; " + message;
-    report.findings.push_back(errorFinding("result-comparison", section,
-                                           crossCheck.referenceName + " '" + v.name + "', " + driveName, message));
-  }
-  if (comparison.variables.empty())
-    report.findings.push_back(errorFinding("result-comparison", section, crossCheck.referenceName + ", " + driveName,
-                                           "no variable of the reference was compared"));
-  if (!reachedStop) comparison.passed = false;
-  (drive == DriveMode::Master ? report.comparison : report.afterStepComparison) = std::move(comparison);
-  report.referenceName = crossCheck.referenceName;
-}
-
-std::string runSummary(const ChildOutcome& run, const RuntimeTarget& target) {
-  return std::to_string(run.rows.size()) + " rows of " + std::to_string(target.recorded.size()) + " variables";
-}
-
-// The read-independence rule (read_independence.hpp): both runs over every readable variable;
-// when the FMU refuses one of those reads, or a run fails, run 1 over the recorded variables
-// against the after-step drive's rows.
-void checkReadIndependence(CheckReport& report, const RuntimeTarget& target, const ChildOutcome& afterStep,
-                           const CheckOptions& options) {
-  RuntimeTarget everything = target;
-  everything.recorded = readableVariables(target.description);
-  const ChildOutcome extraAll = runInChild([&](ChildChannel& c) { runWithExtraReads(everything, c); }, options.timeout);
-  const ChildOutcome afterAll =
-      runInChild([&](ChildChannel& c) { runAfterStepExperiment(everything, c); }, options.timeout);
-  const auto clean = [](const ChildOutcome& o) {
-    return o.finished && !o.failure &&
-           std::none_of(o.findings.begin(), o.findings.end(), [](const Finding& f) { return f.severity == Severity::Error; });
-  };
-  if (clean(extraAll) && clean(afterAll)) {
-    const std::optional<Finding> finding = compareAfterStepReads(extraAll.rows, afterAll.rows, everything.recorded);
-    if (finding) report.findings.push_back(*finding);
-    report.stages.push_back("read independence: the after-step values of all " +
-                            std::to_string(everything.recorded.size()) +
-                            " variables that are not Strings, with the master's reads before each step, " +
-                            (finding ? "differ from" : "are identical to") + " those without (child processes)");
-    return;
-  }
-  const ChildOutcome extra = runStage(report, "call-status", "4.2.4", "the default experiment with extra reads",
-                                      [&](ChildChannel& c) { runWithExtraReads(target, c); }, options.timeout);
-  if (extra.failure || afterStep.failure || !extra.finished || !afterStep.finished) {
-    report.stages.push_back("read independence: not compared: a run did not finish");
-    return;
-  }
-  const std::optional<Finding> finding = compareAfterStepReads(extra.rows, afterStep.rows, target.recorded);
-  if (finding) report.findings.push_back(*finding);
-  report.stages.push_back("read independence: the FMU does not let every variable be read, so over the " +
-                          std::to_string(target.recorded.size()) + " recorded variables: the after-step values " +
-                          "with the master's reads before each step " +
-                          (finding ? "differ from" : "are identical to") + " those without (child processes)");
-}
-
-void runRuntimeStages(CheckReport& report, const RuntimeTarget& target, const CheckOptions& options,
-                      const CrossCheckInputs& crossCheck) {
-  const ExperimentPlan& plan = target.plan;
-  const md::CoSimulationCapabilities& cs = *target.description.coSimulation;
-
-  std::size_t before = report.errors();
-  runStage(report, "guid-refused", "2.1.5", "fmi2Instantiate",
-           [&](ChildChannel& c) { checkGuidRefused(target, c); }, options.timeout);
-  report.stages.push_back(std::string("wrong GUID: fmi2Instantiate with ") + kWrongGuid +
-                          (report.errors() == before ? " returns NULL" : " is not refused") + " (child process)");
-
-  const ChildOutcome run = runStage(report, "call-status", "4.2.4", "the default experiment",
-                                    [&](ChildChannel& c) { runDefaultExperiment(target, c); }, options.timeout);
-  std::string inputs = target.inputs.bindings.empty()
-                           ? std::string("no inputs")
-                           : std::to_string(target.inputs.bindings.size()) + " input(s) from " +
-                                 (crossCheck.inputs ? crossCheck.inputName : std::string("their start values"));
-  report.stages.push_back("runtime: " + std::to_string(plan.steps) + " steps of " + formatTime(plan.stepSize) +
-                          " s from " + formatTime(plan.startTime) + " to " + formatTime(plan.stopTime) + " s, " +
-                          inputs + "; master drive (set the inputs of t_k, read, step): " + runSummary(run, target) +
-                          " (child process)");
-
-  const bool instantiable = std::none_of(run.findings.begin(), run.findings.end(),
-                                         [](const Finding& f) { return f.rule == "instantiate"; });
-  if (!instantiable) {
-    compareRun(report, target, run, DriveMode::Master, options, crossCheck);
-    report.stages.push_back("after-step drive, read independence, state round trip and call-sequence probes: "
-                            "skipped: fmi2Instantiate refuses the description's GUID");
-    return;
-  }
-  const ChildOutcome afterStep =
-      runStage(report, "call-status", "4.2.4", "the default experiment in the after-step drive",
-               [&](ChildChannel& c) { runAfterStepExperiment(target, c); }, options.timeout);
-  report.stages.push_back("runtime: after-step drive (set the inputs of t_k, step, read after the step, as FMPy and "
-                          "fmusim): " +
-                          runSummary(afterStep, target) + " (child process)");
-  compareRun(report, target, run, DriveMode::Master, options, crossCheck);
-  compareRun(report, target, afterStep, DriveMode::AfterStep, options, crossCheck);
-  checkReadIndependence(report, target, afterStep, options);
-
-  if (cs.canGetAndSetFMUstate) {
-    before = report.errors();
-    runStage(report, "state-round-trip", "2.1.8", "fmi2GetFMUstate/fmi2SetFMUstate",
-             [&](ChildChannel& c) { checkStateRoundTrip(target, c); }, options.timeout);
-    report.stages.push_back(std::string("state round trip: saved at t = ") + formatTime(plan.time(plan.steps / 2)) +
-                            ", restored and run again" +
-                            (cs.canSerializeFMUstate ? ", also serialised into this and a second instance" : "") +
-                            (report.errors() == before ? ": identical rows" : ": see the findings") +
-                            " (child process)");
-  } else {
-    report.stages.push_back("state round trip: skipped: canGetAndSetFMUstate is false");
-  }
-
-  const std::vector<Probe> probes = forbiddenCallProbes(target.description);
-  std::size_t refused = 0;
-  appendUnique(report.findings, runProbes(target, probes, options.timeout, refused));
-  report.stages.push_back("call-sequence probes: " + std::to_string(probes.size()) +
-                          " forbidden calls, each on a fresh instance in its own child process: " +
-                          std::to_string(refused) + " refused with fmi2Error");
-
-}
-
 }  // namespace
 
 fs::path defaultSchemaFolder() { return fs::path(FLEXARM_CHECK_DEFAULT_SCHEMA_DIR); }
@@ -249,6 +85,8 @@ std::vector<std::string> CheckReport::rules(Severity severity) const {
 }
 
 CheckReport checkFmu(const fs::path& fmu, const CheckOptions& options) {
+  const TerminationGuard guard;  // first: a signal from here on ends the check cleanly
+  const auto start = std::chrono::steady_clock::now();  // of the time budget
   std::error_code missing;
   if (!fs::is_regular_file(fmu, missing)) throw Error(ErrorCode::Io, "cannot read '" + fmu.string() + "'");
   CheckReport report;
@@ -313,21 +151,32 @@ CheckReport checkFmu(const fs::path& fmu, const CheckOptions& options) {
       description, entries, [&](const std::string& name) { return readArchiveEntry(fmu, name, kMaxForeignBinaryBytes); });
   appendUnique(findings, platforms.findings);
   report.stages.push_back(platforms.stage);
-  if (!description.coSimulation) {
-    report.stages.push_back("binary and runtime: skipped: the FMU does not implement co-simulation");
+  const std::vector<DeclaredInterface> interfaces = declaredInterfaces(description);
+  if (interfaces.empty()) {
+    report.stages.push_back("binary and runtime: skipped: the FMU declares neither interface");
     return report;
   }
   if (!safeArchive) {
     report.stages.push_back("binary and runtime: skipped: the archive is not safe to extract");
     return report;
   }
-  const std::string binaryEntry = binaryEntryName(description.coSimulation->modelIdentifier);
-  if (!hasFileEntry(entries, binaryEntry)) {
-    report.stages.push_back("binary and runtime: skipped: no " + binaryEntry);
-    return report;
+  std::vector<DeclaredInterface> present;
+  std::vector<std::string> missingBinaries;
+  for (const DeclaredInterface& i : interfaces) {
+    const std::string entry = binaryEntryName(i.modelIdentifier);
+    if (hasFileEntry(entries, entry)) {
+      present.push_back(i);
+    } else if (std::find(missingBinaries.begin(), missingBinaries.end(), entry) == missingBinaries.end()) {
+      missingBinaries.push_back(entry);
+      const bool oneBinary = interfaces.size() == 1 || interfaces[0].modelIdentifier == interfaces[1].modelIdentifier;
+      report.stages.push_back("binary and runtime" +
+                              (oneBinary ? std::string() : std::string(" (") + toString(i.interface) + ")") +
+                              ": skipped: no " + entry);
+    }
   }
+  if (present.empty()) return report;
 
-  // 3. Binary (sections 2.1.4, 2.3), in a child.
+  // 3. Binary (sections 2.1.4, 2.3), in a child for each interface.
   importer::TemporaryFolder folder("flexarm-check-");
   try {
     importer::extractArchive(fmu, folder.path());
@@ -336,30 +185,54 @@ CheckReport checkFmu(const fs::path& fmu, const CheckOptions& options) {
     report.stages.push_back("binary and runtime: skipped: the archive cannot be extracted");
     return report;
   }
-  const std::size_t errorsBefore = report.errors();
-  runStage(report, "binary-loadable", "2.3", binaryEntry,
-           [&](ChildChannel& c) { checkBinary(folder.path() / binaryEntry, binaryEntry, c); }, options.timeout);
-  if (report.errors() > errorsBefore) {
-    report.stages.push_back("binary: " + binaryEntry + " is not usable; runtime checks skipped");
-    return report;
+  throwIfInterrupted();
+  StageContext context(report, options, start);
+  std::vector<DeclaredInterface> usable;
+  for (const DeclaredInterface& i : present) {
+    const std::string binaryEntry = binaryEntryName(i.modelIdentifier);
+    const ChildOutcome loaded = runStage(context, "binary-loadable", "2.3", binaryEntry, [&](ChildChannel& c) {
+      checkBinary(folder.path() / binaryEntry, binaryEntry, i.interface, c);
+    });
+    if (loaded.outOfBudget()) break;
+    if (loaded.failure || hasErrors(loaded.findings)) {
+      report.stages.push_back("binary: " + binaryEntry + " is not usable for " + toString(i.interface) +
+                              "; its runtime checks skipped");
+      continue;
+    }
+    report.stages.push_back("binary: " + binaryEntry + " loads, exports every FMI 2.0 " + toString(i.interface) +
+                            " function, version \"2.0\", platform \"default\" (child process)");
+    usable.push_back(i);
   }
-  report.stages.push_back("binary: " + binaryEntry + " loads, exports every FMI 2.0 co-simulation function, " +
-                          "version \"2.0\", platform \"default\" (child process)");
 
-  // 4. Runtime (sections 2.1.5-2.1.8, 4.2), every part in a child of its own.
-  RuntimeTarget target;
-  target.binary = folder.path() / binaryEntry;
-  target.resourceUri = importer::fileUriFromPath(folder.path() / "resources") + "/";
-  target.description = description;
-  try {
-    target.plan = planExperiment(description.defaultExperiment, crossCheck.options);
-  } catch (const Error& e) {
-    findings.push_back(errorFinding("default-experiment", "2.2.5", "DefaultExperiment", e.what()));
-    return report;
+  // 4. Runtime (sections 2.1.5-2.1.8, 3.2, 4.2), every part in a child of its own.
+  if (!usable.empty() && !context.outOfTime("the binary checks")) {
+    RuntimeTarget target;
+    target.resourceUri = importer::fileUriFromPath(folder.path() / "resources") + "/";
+    target.description = description;
+    try {
+      target.plan = planExperiment(description.defaultExperiment, crossCheck.options);
+    } catch (const Error& e) {
+      // The DefaultExperiment is a suggestion to the importer (2.2.5), so an unusable one is the
+      // checker's lack of a run, not the FMU's fault.
+      findings.push_back(infoFinding("default-experiment", "2.2.5", "DefaultExperiment",
+                                     std::string(e.what()) + ", so the runtime checks were not run (give a run with "
+                                                             "--options REF.opt)"));
+      report.stages.push_back("runtime: not run: no experiment to run");
+      return report;
+    }
+    target.inputs = bindInputs(description, crossCheck.inputs, crossCheck.inputName, findings);
+    target.recorded = recordedVariables(description, crossCheck.reference, crossCheck.referenceName, findings);
+    for (const DeclaredInterface& i : usable) {
+      if (context.outOfTime(std::string("the ") + toString(i.interface) + " runtime")) break;
+      target.binary = folder.path() / binaryEntryName(i.modelIdentifier);
+      if (i.interface == Fmi2Interface::CoSimulation)
+        runCoSimulationStages(context, target, crossCheck);
+      else
+        runModelExchangeStages(context, target, crossCheck);
+    }
   }
-  target.inputs = bindInputs(description, crossCheck.inputs, crossCheck.inputName, findings);
-  target.recorded = recordedVariables(description, crossCheck.reference, crossCheck.referenceName, findings);
-  runRuntimeStages(report, target, options, crossCheck);
+  finishRuntime(context, !usable.empty());
+  throwIfInterrupted();
   return report;
 }
 
@@ -385,17 +258,28 @@ std::string formatCheckReport(const CheckReport& report) {
   };
   if (report.comparison) table(*report.comparison, "master drive");
   if (report.afterStepComparison) table(*report.afterStepComparison, "after-step drive, as FMPy and fmusim");
+  if (report.modelExchangeComparison) table(*report.modelExchangeComparison, "Model Exchange drive");
   const std::string verdict = std::string(report.passed() ? "passed" : "FAILED") + (report.strict ? " (strict)" : "");
   text += "flexarm check: " + report.fmu.filename().string() + ": " + verdict + ": " + std::to_string(report.errors()) +
           " errors, " + std::to_string(report.warnings()) + " warnings, " + std::to_string(report.infos()) + " infos";
-  if (report.comparison || report.afterStepComparison) {
-    const auto verdictOf = [](const std::optional<ComparisonResult>& c) {
-      return !c ? std::string("not run") : c->passed ? std::string("passed") : std::string("FAILED");
-    };
-    const std::string master = verdictOf(report.comparison), afterStep = verdictOf(report.afterStepComparison);
-    text += "; result comparison " +
-            (master == afterStep ? master + " in both drives"
-                                 : master + " (master drive), " + afterStep + " (after-step drive)");
+  // The drives that were compared: "passed in both drives", or each drive's verdict.
+  std::vector<std::pair<std::string, std::string>> drives;
+  const auto add = [&](const std::optional<ComparisonResult>& c, const char* drive, bool ran) {
+    if (ran) drives.emplace_back(drive, !c ? "not run" : c->passed ? "passed" : "FAILED");
+  };
+  const bool coSimulation = report.comparison || report.afterStepComparison;
+  add(report.comparison, "master drive", coSimulation);
+  add(report.afterStepComparison, "after-step drive", coSimulation);
+  add(report.modelExchangeComparison, "Model Exchange drive", report.modelExchangeComparison.has_value());
+  if (!drives.empty()) {
+    const bool alike = std::all_of(drives.begin(), drives.end(), [&](const auto& d) { return d.second == drives[0].second; });
+    text += "; result comparison ";
+    if (alike && drives.size() > 1) {
+      text += drives[0].second + (drives.size() == 2 ? " in both drives" : " in all " + std::to_string(drives.size()) + " drives");
+    } else {
+      for (std::size_t i = 0; i < drives.size(); ++i)
+        text += (i > 0 ? ", " : "") + drives[i].second + " (" + drives[i].first + ")";
+    }
   }
   return text + "\n";
 }

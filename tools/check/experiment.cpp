@@ -89,11 +89,12 @@ ExperimentInputs bindInputs(const md::ModelDescription& d, const std::optional<T
   };
   for (const md::ScalarVariable& v : d.modelVariables) {
     const auto column = columnFor(v);
+    const bool continuousTime = v.type == md::VariableType::Real && v.variability == md::Variability::Continuous;
     if (v.causality == md::Causality::Input) {
       if (!column && !v.start) continue;  // the rules report the missing start value
-      inputs.bindings.push_back({refOf(v), column, v.start.value_or("")});
+      inputs.bindings.push_back({refOf(v), column, v.start.value_or(""), continuousTime});
     } else if (column) {
-      inputs.bindings.push_back({refOf(v), column, {}});
+      inputs.bindings.push_back({refOf(v), column, {}, continuousTime});
     }
   }
   return inputs;

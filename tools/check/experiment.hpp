@@ -48,6 +48,9 @@ struct InputBinding {
   VariableRef variable;
   std::optional<std::size_t> column;  // into ExperimentInputs::signals
   std::string startValue;             // lexical, when there is no column
+  // A Real of variability continuous: the only kind a Model Exchange FMU takes in Continuous-Time
+  // Mode (the others change at events only, FMI 2.0 section 3.2.3).
+  bool continuousTime = false;
 };
 
 struct ExperimentInputs {

@@ -24,7 +24,8 @@ Finding warningFinding(std::string rule, std::string section, std::string locati
 Finding infoFinding(std::string rule, std::string section, std::string location, std::string message);
 
 // "error [guid-refused, FMI 2.0 section 2.1.5] fmi2Instantiate: message" (or "..., FMI Cross-Check
-// rules 9.2]" for a cross-check section); the location is left out when it is empty.
+// rules 9.2]" for a cross-check section, "[check-budget]" for a finding of the checker's own that
+// no section speaks of); the location is left out when it is empty.
 std::string formatFinding(const Finding& finding);
 
 std::size_t countFindings(const std::vector<Finding>& findings, Severity severity);

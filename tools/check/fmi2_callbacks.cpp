@@ -1,5 +1,6 @@
 #include "tools/check/fmi2_callbacks.hpp"
 
+#include <algorithm>
 #include <cstdarg>
 #include <cstdlib>
 
@@ -35,7 +36,9 @@ void checkerLogger(fmi2ComponentEnvironment environment, fmi2String instanceName
     ++log->messages;
     if (environment != static_cast<fmi2ComponentEnvironment>(log)) log->environmentChanged = true;
     const std::string name = instanceName != nullptr ? printable(instanceName) : std::string("(NULL)");
-    if (name != log->expectedInstanceName && !log->unexpectedInstanceName) log->unexpectedInstanceName = name;
+    const auto& names = log->expectedInstanceNames;
+    if (!log->unexpectedInstanceName && std::find(names.begin(), names.end(), name) == names.end())
+      log->unexpectedInstanceName = name;
     if (category == nullptr && !log->nullCategoryMessage) log->nullCategoryMessage = text;
     log->recent.push_back("[" + name + "] [" + importer::statusName(status) + "] [" +
                           (category != nullptr ? std::string(category) : std::string("NULL")) + "] " + text);
@@ -51,13 +54,18 @@ void freeMemory(void* pointer) { std::free(pointer); }
 }  // namespace
 
 CheckerCallbacks::CheckerCallbacks(std::string expectedInstanceName) {
-  log_.expectedInstanceName = std::move(expectedInstanceName);
+  log_.expectedInstanceNames.push_back(std::move(expectedInstanceName));
   functions_.logger = checkerLogger;
   functions_.allocateMemory = allocateMemory;
   functions_.freeMemory = freeMemory;
   functions_.stepFinished = nullptr;  // fmi2DoStep is called synchronously
   functions_.componentEnvironment = &log_;
   activeLog = &log_;
+}
+
+void CheckerCallbacks::expectInstanceName(const std::string& name) {
+  auto& names = log_.expectedInstanceNames;
+  if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
 }
 
 CheckerCallbacks::~CheckerCallbacks() {

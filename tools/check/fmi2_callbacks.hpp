@@ -1,9 +1,10 @@
 #pragma once
 // The callbacks `flexarm check` hands to fmi2Instantiate (FMI 2.0 section 2.1.5), and what they
 // observe about the FMU's logging: whether the category is ever NULL, whether the FMU passes
-// componentEnvironment back unchanged, and under which instance name it logs (the checker frees
-// its own copy of the name right after fmi2Instantiate, so an FMU that kept the pointer logs
-// garbage). allocateMemory is calloc and freeMemory free, as the standard asks.
+// componentEnvironment back unchanged, and under which instance name it logs (the checker
+// overwrites its copy of the name right after fmi2Instantiate, InstanceNameBuffer in
+// fmu_session.hpp, so an FMU that kept the pointer logs the overwritten bytes). allocateMemory is
+// calloc and freeMemory free, as the standard asks.
 //
 // Used only inside a child process (isolation.hpp), one CheckerCallbacks at a time: the logger
 // finds its log through a process-wide pointer, so it never has to trust the environment pointer
@@ -12,13 +13,14 @@
 #include <deque>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "fmi2/fmi2FunctionTypes.h"
 
 namespace flexarm::check {
 
 struct CallbackLog {
-  std::string expectedInstanceName;
+  std::vector<std::string> expectedInstanceNames;  // of every instance made in this child
   std::size_t messages = 0;
   std::optional<std::string> nullCategoryMessage;    // the first message logged with a NULL category
   std::optional<std::string> unexpectedInstanceName;  // the first name that was not the expected one
@@ -38,8 +40,8 @@ class CheckerCallbacks {
 
   const fmi2CallbackFunctions* functions() const { return &functions_; }
   CallbackLog& log() { return log_; }
-  // A new expected name, for a second instance in the same child.
-  void expectInstanceName(std::string name) { log_.expectedInstanceName = std::move(name); }
+  // One more name the FMU may log under, for another instance in the same child.
+  void expectInstanceName(const std::string& name);
 
  private:
   CallbackLog log_;

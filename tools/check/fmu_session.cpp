@@ -1,8 +1,10 @@
 #include "tools/check/fmu_session.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 
 #include "common/number_text.hpp"
 #include "tools/importer/fmi2_status.hpp"
@@ -34,15 +36,41 @@ Reads readsOf(DriveMode mode) {
 
 FmuSession::FmuSession(const importer::Fmi2Functions& functions, const RuntimeTarget& target,
                        CheckerCallbacks& callbacks, ChildChannel& channel)
-    : f_(functions), target_(target), callbacks_(callbacks), channel_(channel), reachedTime_(target.plan.startTime) {}
+    : f_(functions),
+      target_(target),
+      callbacks_(callbacks),
+      channel_(channel),
+      reals_(referencesOf(target.recorded, md::VariableType::Real)),
+      integers_(referencesOf(target.recorded, md::VariableType::Integer)),
+      booleans_(referencesOf(target.recorded, md::VariableType::Boolean)),
+      realValues_(reals_.size()),
+      integerValues_(integers_.size()),
+      booleanValues_(booleans_.size()),
+      reachedTime_(target.plan.startTime) {}
 
 FmuSession::~FmuSession() { freeInstance(); }
 
-bool FmuSession::instantiate(const char* instanceName, bool loggingOn) {
+InstanceNameBuffer::InstanceNameBuffer(std::string_view name) {
+  const std::size_t n = std::min(name.size(), sizeof text_ - 1);
+  std::memcpy(text_, name.data(), n);
+  text_[n] = '\0';
+}
+
+void InstanceNameBuffer::overwrite() { std::memset(text_, '#', std::strlen(text_)); }
+
+bool isOverwrittenName(const std::string& logged, const std::vector<std::string>& names) {
+  if (logged.empty() || logged.find_first_not_of('#') != std::string::npos) return false;
+  return std::any_of(names.begin(), names.end(), [&](const std::string& n) { return n.size() == logged.size(); });
+}
+
+bool FmuSession::instantiate(std::string_view instanceName, bool loggingOn, fmi2Type type) {
   channel_.progress("fmi2Instantiate");
-  component_ = f_.instantiate(instanceName, fmi2CoSimulation, target_.description.guid.c_str(),
-                              target_.resourceUri.c_str(), callbacks_.functions(), fmi2False,
-                              loggingOn ? fmi2True : fmi2False);
+  names_.push_back(std::make_unique<InstanceNameBuffer>(instanceName));
+  InstanceNameBuffer& name = *names_.back();
+  callbacks_.expectInstanceName(std::string(instanceName));
+  component_ = f_.instantiate(name.get(), type, target_.description.guid.c_str(), target_.resourceUri.c_str(),
+                              callbacks_.functions(), fmi2False, loggingOn ? fmi2True : fmi2False);
+  name.overwrite();
   if (component_ == nullptr) {
     channel_.finding(errorFinding("instantiate", "2.1.5", "fmi2Instantiate",
                                   "returned NULL for the description's GUID " + target_.description.guid +
@@ -60,36 +88,40 @@ bool FmuSession::check(fmi2Status status, const std::string& call, const std::st
   return false;
 }
 
-bool FmuSession::setInputs(double t) {
+bool FmuSession::setInputs(double t, bool continuousTimeOnly) {
   const auto& signals = target_.inputs.signals;
+  if (!target_.inputs.bindings.empty()) channel_.progress("fmi2SetXXX of the inputs", t);
   for (const InputBinding& b : target_.inputs.bindings) {
+    if (continuousTimeOnly && !b.continuousTime) continue;
     const fmi2ValueReference vr = b.variable.valueReference;
     const double value = b.column ? signals.value(*b.column, t) : parseStart(b.startValue, b.variable.type);
-    const std::string call = "'" + b.variable.name + "' = " + formatTime(value) + " at t = " + formatTime(t);
-    fmi2Status status = fmi2OK;
+    const auto call = [&](const char* function) {
+      return std::string(function) + " '" + b.variable.name + "' = " + formatTime(value) + " at t = " + formatTime(t);
+    };
     switch (b.variable.type) {
       case md::VariableType::Real: {
-        status = f_.setReal(component_, &vr, 1, &value);
-        if (!check(status, "fmi2SetReal " + call, "2.1.7")) return false;
+        if (!checked(f_.setReal(component_, &vr, 1, &value), [&] { return call("fmi2SetReal"); }, "2.1.7"))
+          return false;
         break;
       }
       case md::VariableType::Integer:
       case md::VariableType::Enumeration: {
         const fmi2Integer v = static_cast<fmi2Integer>(std::llround(value));
-        status = f_.setInteger(component_, &vr, 1, &v);
-        if (!check(status, "fmi2SetInteger " + call, "2.1.7")) return false;
+        if (!checked(f_.setInteger(component_, &vr, 1, &v), [&] { return call("fmi2SetInteger"); }, "2.1.7"))
+          return false;
         break;
       }
       case md::VariableType::Boolean: {
         const fmi2Boolean v = value != 0.0 ? fmi2True : fmi2False;
-        status = f_.setBoolean(component_, &vr, 1, &v);
-        if (!check(status, "fmi2SetBoolean " + call, "2.1.7")) return false;
+        if (!checked(f_.setBoolean(component_, &vr, 1, &v), [&] { return call("fmi2SetBoolean"); }, "2.1.7"))
+          return false;
         break;
       }
       case md::VariableType::String: {
         const fmi2String v = b.startValue.c_str();
-        status = f_.setString(component_, &vr, 1, &v);
-        if (!check(status, "fmi2SetString '" + b.variable.name + "'", "2.1.7")) return false;
+        if (!checked(f_.setString(component_, &vr, 1, &v),
+                     [&] { return "fmi2SetString '" + b.variable.name + "'"; }, "2.1.7"))
+          return false;
         break;
       }
     }
@@ -99,21 +131,24 @@ bool FmuSession::setInputs(double t) {
 
 bool FmuSession::readRow(double t, std::vector<double>& row) {
   const auto& recorded = target_.recorded;
-  const std::vector<fmi2ValueReference> reals = referencesOf(recorded, md::VariableType::Real);
-  const std::vector<fmi2ValueReference> integers = referencesOf(recorded, md::VariableType::Integer);
-  const std::vector<fmi2ValueReference> booleans = referencesOf(recorded, md::VariableType::Boolean);
-  std::vector<fmi2Real> realValues(reals.size());
-  std::vector<fmi2Integer> integerValues(integers.size());
-  std::vector<fmi2Boolean> booleanValues(booleans.size());
-  const std::string at = " at t = " + formatTime(t);
-  if (!reals.empty() && !check(f_.getReal(component_, reals.data(), reals.size(), realValues.data()),
-                               "fmi2GetReal" + at, "2.1.7"))
+  const auto& reals = reals_;
+  const auto& integers = integers_;
+  const auto& booleans = booleans_;
+  auto& realValues = realValues_;
+  auto& integerValues = integerValues_;
+  auto& booleanValues = booleanValues_;
+  channel_.progress("fmi2GetXXX of the recorded variables", t);
+  const auto at = [t](const char* function) { return std::string(function) + " at t = " + formatTime(t); };
+  if (!reals.empty() && !checked(f_.getReal(component_, reals.data(), reals.size(), realValues.data()),
+                                 [&] { return at("fmi2GetReal"); }, "2.1.7"))
     return false;
-  if (!integers.empty() && !check(f_.getInteger(component_, integers.data(), integers.size(), integerValues.data()),
-                                  "fmi2GetInteger" + at, "2.1.7"))
+  if (!integers.empty() &&
+      !checked(f_.getInteger(component_, integers.data(), integers.size(), integerValues.data()),
+               [&] { return at("fmi2GetInteger"); }, "2.1.7"))
     return false;
-  if (!booleans.empty() && !check(f_.getBoolean(component_, booleans.data(), booleans.size(), booleanValues.data()),
-                                  "fmi2GetBoolean" + at, "2.1.7"))
+  if (!booleans.empty() &&
+      !checked(f_.getBoolean(component_, booleans.data(), booleans.size(), booleanValues.data()),
+               [&] { return at("fmi2GetBoolean"); }, "2.1.7"))
     return false;
   row.assign(1, t);
   std::size_t r = 0, i = 0, b = 0;
@@ -143,14 +178,16 @@ bool FmuSession::initialise() {
   return check(f_.exitInitializationMode(component_), "fmi2ExitInitializationMode", "2.1.6");
 }
 
-FmuSession::RunEnd FmuSession::run(long firstStep, const RowSink& onRow, bool noSetPrior, Reads reads) {
+FmuSession::RunEnd FmuSession::run(long firstStep, const ReadSink& onRow, bool noSetPrior, Reads reads,
+                                   std::optional<long> lastStep) {
   const ExperimentPlan& p = target_.plan;
+  const long end = std::min(lastStep.value_or(p.steps), p.steps);
   std::vector<double> row;
   if (reads.afterStep) {
     if (!readRow(p.time(firstStep), row)) return RunEnd::Failed;
     onRow(row, ReadPoint::AfterStep);
   }
-  for (long k = firstStep; k < p.steps; ++k) {
+  for (long k = firstStep; k < end; ++k) {
     const double t = p.time(k);
     const double h = p.stepFrom(k);
     if (!setInputs(t)) return RunEnd::Failed;
@@ -158,7 +195,7 @@ FmuSession::RunEnd FmuSession::run(long firstStep, const RowSink& onRow, bool no
       if (!readRow(t, row)) return RunEnd::Failed;
       onRow(row, ReadPoint::BeforeStep);
     }
-    channel_.progress("fmi2DoStep at t = " + formatTime(t));
+    channel_.progress("fmi2DoStep", t);
     const fmi2Status status = f_.doStep(component_, t, h, noSetPrior ? fmi2True : fmi2False);
     if (status == fmi2Discard) {
       fmi2Boolean terminated = fmi2False;
@@ -189,7 +226,7 @@ FmuSession::RunEnd FmuSession::run(long firstStep, const RowSink& onRow, bool no
       reachedTime_ = t;
       return RunEnd::Discarded;
     }
-    if (!check(status, "fmi2DoStep(t = " + formatTime(t) + ", h = " + formatTime(h) + ")", "4.2.2")) {
+    if (!checked(status, [&] { return "fmi2DoStep(t = " + formatTime(t) + ", h = " + formatTime(h) + ")"; }, "4.2.2")) {
       return RunEnd::Failed;
     }
     reachedTime_ = p.time(k + 1);
@@ -199,7 +236,7 @@ FmuSession::RunEnd FmuSession::run(long firstStep, const RowSink& onRow, bool no
     }
   }
   if (reads.beforeStep) {
-    const double stop = p.time(p.steps);
+    const double stop = p.time(end);
     if (!setInputs(stop) || !readRow(stop, row)) return RunEnd::Failed;
     onRow(row, ReadPoint::BeforeStep);
   }
@@ -218,20 +255,39 @@ void FmuSession::freeInstance() {
   component_ = nullptr;
 }
 
-void reportLogging(const CallbackLog& log, ChildChannel& channel, bool checkName) {
-  if (log.nullCategoryMessage)
+void reportLogging(const CallbackLog& log, const md::ModelDescription& description, ChildChannel& channel) {
+  // 2.1.5: "The allowed values for "category" are defined in the modelDescription.xml file via
+  // the element "<fmiModelDescription><LogCategories>" ... If the FMU does not define any log
+  // categories, "category" must be "NULL"."
+  if (log.nullCategoryMessage && !description.logCategories.empty())
     channel.finding(errorFinding("log-category", "2.1.5", "fmi2CallbackLogger",
                                  "the FMU logged with category NULL (message: '" + *log.nullCategoryMessage +
-                                     "'); the category must be a string"));
+                                     "'), though it declares log categories; the category of a message is one of "
+                                     "those (NULL only for an FMU that declares none)"));
   if (log.environmentChanged)
     channel.finding(errorFinding("logger-environment", "2.1.5", "fmi2CallbackLogger",
                                  "the FMU did not pass componentEnvironment back unchanged"));
-  if (checkName && log.unexpectedInstanceName)
-    channel.finding(errorFinding("instance-name-copied", "2.1.5", "fmi2CallbackLogger",
-                                 "the FMU logged under the name '" + *log.unexpectedInstanceName + "', not '" +
-                                     log.expectedInstanceName +
-                                     "': it must copy instanceName in fmi2Instantiate (the checker freed its copy "
-                                     "right after the call)"));
+  if (log.unexpectedInstanceName) {
+    const std::string& logged = *log.unexpectedInstanceName;
+    std::string given;
+    for (const std::string& name : log.expectedInstanceNames) given += (given.empty() ? "'" : ", '") + name + "'";
+    if (isOverwrittenName(logged, log.expectedInstanceNames))
+      channel.finding(errorFinding(
+          "instance-name-copied", "2.1.5", "fmi2CallbackLogger",
+          "the FMU logged under the name '" + logged + "', the bytes the checker wrote over its instanceName " +
+              given +
+              " after fmi2Instantiate returned: it kept the pointer, which is only valid during the call "
+              "(\"all pointers passed into this function are only valid during the extent of the call\"), and reads "
+              "memory its importer may since have freed"));
+    else
+      channel.finding(warningFinding(
+          "logger-instance-name", "2.1.5", "fmi2CallbackLogger",
+          "the FMU logged under the name '" + logged + "', not the instanceName " + given +
+              " it was given (a warning: section 2.1.5 uses instanceName \"to name the instance, for example, in "
+              "error or information messages\" without a \"must\"; an importer with several instances cannot tell "
+              "whose message it is)"));
+  }
+  channel.fmuMessages(log.messages);
 }
 
 }  // namespace flexarm::check

@@ -19,6 +19,8 @@
 // (section 4.2.3).
 #include <filesystem>
 #include <functional>
+#include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -59,7 +61,25 @@ struct Reads {
 };
 Reads readsOf(DriveMode mode);
 
-using RowSink = std::function<void(const std::vector<double>& row, ReadPoint point)>;
+using ReadSink = std::function<void(const std::vector<double>& row, ReadPoint point)>;
+
+// The instanceName handed to fmi2Instantiate lives in this buffer, which is overwritten with '#'
+// as soon as the call returns ("all pointers passed into this function are only valid during the
+// extent of the call", FMI 2.0 section 2.1.5) and stays allocated: an FMU that kept the pointer
+// then logs "#############", which tells it apart from one that logs under another name, and
+// reading it is no fault of the checker.
+class InstanceNameBuffer {
+ public:
+  explicit InstanceNameBuffer(std::string_view name);
+  const char* get() const { return text_; }
+  void overwrite();
+
+ private:
+  char text_[64] = {};
+};
+
+// True when `logged` is what an InstanceNameBuffer of one of `names` holds once overwritten.
+bool isOverwrittenName(const std::string& logged, const std::vector<std::string>& names);
 
 class FmuSession {
  public:
@@ -71,22 +91,31 @@ class FmuSession {
   FmuSession(const FmuSession&) = delete;
   FmuSession& operator=(const FmuSession&) = delete;
 
-  // fmi2Instantiate with the description's GUID. False (after an error finding "instantiate")
-  // when the FMU returns NULL.
-  bool instantiate(const char* instanceName, bool loggingOn);
+  // fmi2Instantiate with the description's GUID, the name given through an InstanceNameBuffer.
+  // False (after an error finding "instantiate") when the FMU returns NULL.
+  bool instantiate(std::string_view instanceName, bool loggingOn, fmi2Type type = fmi2CoSimulation);
   void adopt(fmi2Component component) { component_ = component; }
   fmi2Component component() const { return component_; }
   const importer::Fmi2Functions& functions() const { return f_; }
+  CheckerCallbacks& callbacks() { return callbacks_; }
 
   // Records the outcome of one call: true for fmi2OK and fmi2Warning, otherwise an error finding.
   bool check(fmi2Status status, const std::string& call, const std::string& section);
+  // The same, with the call's text made only on a failure (a run makes millions of calls).
+  template <typename Describe>
+  bool checked(fmi2Status status, Describe&& describe, const char* section) {
+    return status == fmi2OK || status == fmi2Warning || check(status, describe(), section);
+  }
 
   bool initialise();  // setup, enter, inputs of t0, exit
-  bool setInputs(double t);
+  // The inputs of t; with continuousTimeOnly only the continuous-time Reals (a Model Exchange FMU
+  // in Continuous-Time Mode takes no others).
+  bool setInputs(double t, bool continuousTimeOnly = false);
   bool readRow(double t, std::vector<double>& row);
-  // From t_firstStep to the stop time; onRow gets every row read (time of the read first).
-  RunEnd run(long firstStep, const RowSink& onRow, bool noSetFMUStatePriorToCurrentPoint = true,
-             Reads reads = readsOf(DriveMode::Master));
+  // From t_firstStep to t_lastStep (the stop time by default); onRow gets every row read (time of
+  // the read first). With before-step reads the run ends with the inputs and a row at t_lastStep.
+  RunEnd run(long firstStep, const ReadSink& onRow, bool noSetFMUStatePriorToCurrentPoint = true,
+             Reads reads = readsOf(DriveMode::Master), std::optional<long> lastStep = std::nullopt);
   bool terminate();
   void freeInstance();
 
@@ -98,14 +127,21 @@ class FmuSession {
   const RuntimeTarget& target_;
   CheckerCallbacks& callbacks_;
   ChildChannel& channel_;
+  // The recorded variables by base type, and room for their values: made once, read every row.
+  std::vector<fmi2ValueReference> reals_, integers_, booleans_;
+  std::vector<fmi2Real> realValues_;
+  std::vector<fmi2Integer> integerValues_;
+  std::vector<fmi2Boolean> booleanValues_;
   fmi2Component component_ = nullptr;
+  std::vector<std::unique_ptr<InstanceNameBuffer>> names_;  // each at a fixed address while the instance lives
   bool fatal_ = false;
   double reachedTime_ = 0.0;
 };
 
-// The findings about how the FMU logged (section 2.1.5): a NULL category, a changed
-// componentEnvironment and, when checkName, an instance name other than the one it was given.
-void reportLogging(const CallbackLog& log, ChildChannel& channel, bool checkName);
+// The findings about how the FMU logged (section 2.1.5): a NULL category where the FMU declares
+// log categories, a changed componentEnvironment, the overwritten copy of the instance name (it
+// kept the pointer) or another name; and how many messages it logged.
+void reportLogging(const CallbackLog& log, const md::ModelDescription& description, ChildChannel& channel);
 
 // "0.25" (shortest form that reads back).
 std::string formatTime(double t);

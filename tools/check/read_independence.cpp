@@ -29,12 +29,28 @@ void runWithExtraReads(const RuntimeTarget& target, ChildChannel& channel) {
     if (!session.fatal() && end != FmuSession::RunEnd::Failed) session.terminate();
   }
   session.freeInstance();
+  channel.fmuMessages(callbacks.log().messages);
 }
 
-std::optional<Finding> compareAfterStepReads(const Rows& withExtraReads, const Rows& afterStepOnly,
-                                             const std::vector<VariableRef>& recorded) {
-  const std::optional<RowDifference> d = firstRowDifference(withExtraReads, afterStepOnly, recorded);
-  if (!d) return std::nullopt;
+ReadComparison::ReadComparison(const std::vector<VariableRef>& compared) : compared_(compared) {}
+
+bool ReadComparison::operator()(std::span<const double> withExtraReads, std::span<const double> afterStepOnly) {
+  difference_ = firstCellDifference(withExtraReads, afterStepOnly, compared_);
+  return !difference_;
+}
+
+std::optional<Finding> ReadComparison::finding(const PairOutcome& pair) const {
+  std::optional<RowDifference> d = difference_;
+  if (!d && pair.first.rows != pair.second.rows) {
+    d = RowDifference{};
+    d->firstRows = pair.first.rows;
+    d->secondRows = pair.second.rows;
+  }
+  return d ? std::optional<Finding>(readIndependenceFinding(*d)) : std::nullopt;
+}
+
+Finding readIndependenceFinding(const RowDifference& difference) {
+  const RowDifference* d = &difference;
   const std::string what =
       d->countOnly()
           ? "the run gives " + std::to_string(d->firstRows) + " rows with those reads and " +

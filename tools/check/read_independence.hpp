@@ -14,10 +14,13 @@
 // read that changes a local or a calculated parameter changes what the FMU computes as much. When
 // the FMU refuses to read one of them, or a run fails, the rule falls back to the recorded
 // variables (run 1 of those against the after-step drive's rows). A difference is an error naming
-// the first variable and time that differ.
+// the first variable and time that differ. The two runs go at the same time and their rows are
+// compared as they come (isolation.hpp, runChildPair), so no run is ever held whole.
 #include <optional>
+#include <span>
 
 #include "tools/check/fmu_session.hpp"
+#include "tools/check/isolation.hpp"
 #include "tools/check/row_difference.hpp"
 
 namespace flexarm::check {
@@ -30,9 +33,21 @@ std::vector<VariableRef> readableVariables(const md::ModelDescription& descripti
 // Run 1 in a child: reports only the after-step rows (the master reads are made, not reported).
 void runWithExtraReads(const RuntimeTarget& target, ChildChannel& channel);
 
-// The finding for the after-step rows of run 1 and run 2 (runAfterStepExperiment), or nothing
-// when they are identical.
-std::optional<Finding> compareAfterStepReads(const Rows& withExtraReads, const Rows& afterStepOnly,
-                                             const std::vector<VariableRef>& recorded);
+// The comparison of run 1's rows with run 2's (runAfterStepExperiment), pair by pair, for
+// runChildPair: it asks to stop at the first difference.
+class ReadComparison {
+ public:
+  explicit ReadComparison(const std::vector<VariableRef>& compared);
+  bool operator()(std::span<const double> withExtraReads, std::span<const double> afterStepOnly);
+  // The finding, or nothing when every pair was identical and both runs gave as many rows.
+  std::optional<Finding> finding(const PairOutcome& pair) const;
+
+ private:
+  const std::vector<VariableRef>& compared_;
+  std::optional<RowDifference> difference_;
+};
+
+// The error for a difference between run 1 and run 2.
+Finding readIndependenceFinding(const RowDifference& difference);
 
 }  // namespace flexarm::check

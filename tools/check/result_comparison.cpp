@@ -51,15 +51,11 @@ double resampleAt(std::span<const double> time, std::span<const double> values, 
   return values[i] + w * (values[i + 1] - values[i]);
 }
 
-SignalBand validateSignal(std::span<const double> time, std::span<const double> values,
-                          std::span<const double> referenceTime, std::span<const double> referenceValues,
-                          Interpolation interpolation, const ComparisonSettings& settings) {
-  if (time.size() != values.size() || referenceTime.size() != referenceValues.size())
-    throw Error(ErrorCode::InvalidArgument, "validateSignal: one value per time is required");
-  if (time.empty()) throw Error(ErrorCode::InvalidArgument, "validateSignal: the result has no samples");
-  if (referenceTime.size() < 2 || settings.bandPoints < 2 || settings.window < 1)
-    throw Error(ErrorCode::InvalidArgument, "validateSignal: the reference needs at least 2 samples");
+namespace {
 
+// Steps 1-3 for one reference signal (at least 2 samples): the band, without result samples.
+SignalBand bandOf(std::span<const double> referenceTime, std::span<const double> referenceValues, Interpolation interpolation,
+            const ComparisonSettings& settings) {
   SignalBand band;
   band.time = linspace(referenceTime.front(), referenceTime.back(), settings.bandPoints);
 
@@ -99,14 +95,34 @@ SignalBand validateSignal(std::span<const double> time, std::span<const double> 
     band.lower[j] = *lo - w;
     band.upper[j] = *hi + w;
   }
+  return band;
+}
 
+// Step 4 for one result sample: nullopt when it is not counted (at or beyond the reference's ends).
+std::optional<bool> outsideBand(const SignalBand& band, double t, double y) {
+  if (!(t > band.time.front() && t < band.time.back())) return std::nullopt;
+  return !std::isfinite(y) || y < npInterp(band.time, band.lower, t) || y > npInterp(band.time, band.upper, t);
+}
+
+void checkSignalArguments(std::span<const double> time, std::span<const double> values,
+                          std::span<const double> referenceTime, std::span<const double> referenceValues) {
+  if (time.size() != values.size() || referenceTime.size() != referenceValues.size())
+    throw Error(ErrorCode::InvalidArgument, "validateSignal: one value per time is required");
+}
+
+}  // namespace
+
+SignalBand validateSignal(std::span<const double> time, std::span<const double> values,
+                          std::span<const double> referenceTime, std::span<const double> referenceValues,
+                          Interpolation interpolation, const ComparisonSettings& settings) {
+  checkSignalArguments(time, values, referenceTime, referenceValues);
+  if (time.empty()) throw Error(ErrorCode::InvalidArgument, "validateSignal: the result has no samples");
+  if (referenceTime.size() < 2 || settings.bandPoints < 2 || settings.window < 1)
+    throw Error(ErrorCode::InvalidArgument, "validateSignal: the reference needs at least 2 samples");
+  SignalBand band = bandOf(referenceTime, referenceValues, interpolation, settings);
   band.outside.assign(time.size(), false);
   for (std::size_t i = 0; i < time.size(); ++i) {
-    if (!(time[i] > band.time.front() && time[i] < band.time.back())) continue;
-    const double y = values[i];
-    const bool out = !std::isfinite(y) || y < npInterp(band.time, band.lower, time[i]) ||
-                     y > npInterp(band.time, band.upper, time[i]);
-    if (out) {
+    if (outsideBand(band, time[i], values[i]).value_or(false)) {
       band.outside[i] = true;
       ++band.outsideCount;
     }
@@ -114,55 +130,134 @@ SignalBand validateSignal(std::span<const double> time, std::span<const double> 
   return band;
 }
 
-ComparisonResult compareWithReference(const TimeSeries& result, const TimeSeries& reference,
-                                      const std::map<std::string, Interpolation>& interpolation,
-                                      const ComparisonSettings& settings) {
-  result.requireConsistent();
+// ---- StreamingComparison --------------------------------------------------------------------
+
+// One compared variable: its band, and the streaming form of resampleAt at the reference's
+// times, which needs only the previous row: a reference time t_r before the new row's time t
+// lies between the previous row and this one (or is that row's own time, and a later row at the
+// same time replaces it, as resampleAt takes the last row at or before t_r).
+struct StreamingComparison::Variable {
+  VariableComparison comparison;
+  std::size_t resultColumn = 0;     // in a row, time being 0
+  std::size_t referenceColumn = 0;
+  Interpolation kind = Interpolation::Linear;
+  std::optional<SignalBand> band;   // without one (a reference of fewer than 2 rows) it fails
+  std::size_t nextReference = 0;
+  bool hasPrevious = false;
+  double previousTime = 0.0, previousValue = 0.0;
+};
+
+StreamingComparison::StreamingComparison(const TimeSeries& reference, const std::vector<std::string>& resultNames,
+                                         const std::map<std::string, Interpolation>& interpolation,
+                                         const ComparisonSettings& settings)
+    : reference_(reference), settings_(settings), width_(resultNames.size() + 1), lastTime_(NAN) {
   reference.requireConsistent();
-  ComparisonResult comparison;
   for (std::size_t c = 0; c < reference.names.size(); ++c) {
     const std::string& name = reference.names[c];
-    const int column = result.columnOf(name);
-    if (column < 0) {
-      comparison.notInResult.push_back(name);
+    const auto at = std::find(resultNames.begin(), resultNames.end(), name);
+    if (at == resultNames.end()) {
+      notInResult_.push_back(name);
       continue;
     }
-    VariableComparison v;
-    v.name = name;
-    v.samples = result.rows();
+    Variable v;
+    v.comparison.name = name;
+    v.resultColumn = static_cast<std::size_t>(at - resultNames.begin()) + 1;
+    v.referenceColumn = c;
     const auto kindIt = interpolation.find(name);
-    const Interpolation kind = kindIt == interpolation.end() ? Interpolation::Linear : kindIt->second;
-    const std::vector<double>& y = result.columns[static_cast<std::size_t>(column)];
+    v.kind = kindIt == interpolation.end() ? Interpolation::Linear : kindIt->second;
     const auto [lo, hi] = std::minmax_element(reference.columns[c].begin(), reference.columns[c].end());
-    v.range = *hi - *lo;
-    if (!result.time.empty()) {
-      for (std::size_t r = 0; r < reference.rows(); ++r) {
-        const double deviation = std::abs(resampleAt(result.time, y, reference.time[r], kind) - reference.columns[c][r]);
-        v.largestDeviation = std::isnan(deviation) ? INFINITY : std::max(v.largestDeviation, deviation);
+    v.comparison.range = reference.rows() > 0 ? *hi - *lo : 0.0;
+    if (reference.rows() >= 2 && settings.bandPoints >= 2 && settings.window >= 1)
+      v.band = bandOf(reference.time, reference.columns[c], v.kind, settings);
+    variables_.push_back(std::move(v));
+  }
+}
+
+StreamingComparison::~StreamingComparison() = default;
+
+void StreamingComparison::add(std::span<const double> row) {
+  if (row.size() != width_)
+    throw Error(ErrorCode::InvalidArgument, "StreamingComparison: a row of " + std::to_string(row.size()) +
+                                                " values, not " + std::to_string(width_));
+  const double t = row[0];
+  ++rows_;
+  lastTime_ = t;
+  const std::vector<double>& referenceTime = reference_.time;
+  for (Variable& v : variables_) {
+    const double y = row[v.resultColumn];
+    VariableComparison& c = v.comparison;
+    if (v.band) {
+      if (outsideBand(*v.band, t, y).value_or(false)) {
+        if (c.outside == 0) c.firstOutsideTime = t;
+        ++c.outside;
       }
     }
-    if (result.rows() < 2 || reference.rows() < 2) {
-      v.fraction = 1.0;  // validate_result: "at least two samples are required"
-      v.outside = v.samples;
+    const std::vector<double>& referenceValues = reference_.columns[v.referenceColumn];
+    const auto take = [&](double value) {
+      const double deviation = std::abs(value - referenceValues[v.nextReference++]);
+      c.largestDeviation = std::isnan(deviation) ? INFINITY : std::max(c.largestDeviation, deviation);
+    };
+    if (!v.hasPrevious) {
+      // resampleAt holds the first row's value at and before its time.
+      while (v.nextReference < referenceTime.size() && referenceTime[v.nextReference] <= t) take(y);
     } else {
-      const SignalBand band = validateSignal(result.time, y, reference.time, reference.columns[c], kind, settings);
-      v.outside = band.outsideCount;
-      v.fraction = static_cast<double>(band.outsideCount) / static_cast<double>(v.samples);
-      for (std::size_t i = 0; i < band.outside.size(); ++i) {
-        if (band.outside[i]) {
-          v.firstOutsideTime = result.time[i];
-          break;
-        }
+      while (v.nextReference < referenceTime.size() && referenceTime[v.nextReference] < t) {
+        const double tr = referenceTime[v.nextReference];
+        const double w = (tr - v.previousTime) / (t - v.previousTime);
+        take(v.kind == Interpolation::ZeroOrderHold || v.previousTime == tr
+                 ? v.previousValue
+                 : v.previousValue + w * (y - v.previousValue));
       }
     }
-    v.passed = v.fraction < settings.maxOutsideFraction;
-    comparison.largestFraction = std::max(comparison.largestFraction, v.fraction);
-    comparison.variables.push_back(v);
+    v.hasPrevious = true;
+    v.previousTime = t;
+    v.previousValue = y;
+  }
+}
+
+ComparisonResult StreamingComparison::result() const {
+  ComparisonResult comparison;
+  comparison.notInResult = notInResult_;
+  for (const Variable& v : variables_) {
+    VariableComparison c = v.comparison;
+    c.samples = rows_;
+    // resampleAt holds the last row's value beyond its time.
+    if (v.hasPrevious) {
+      const std::vector<double>& referenceValues = reference_.columns[v.referenceColumn];
+      for (std::size_t r = v.nextReference; r < reference_.rows(); ++r) {
+        const double deviation = std::abs(v.previousValue - referenceValues[r]);
+        c.largestDeviation = std::isnan(deviation) ? INFINITY : std::max(c.largestDeviation, deviation);
+      }
+    }
+    if (rows_ < 2 || !v.band) {
+      c.fraction = 1.0;  // validate_result: "at least two samples are required"
+      c.outside = c.samples;
+      c.firstOutsideTime.reset();
+    } else {
+      c.fraction = static_cast<double>(c.outside) / static_cast<double>(c.samples);
+    }
+    c.passed = c.fraction < settings_.maxOutsideFraction;
+    comparison.largestFraction = std::max(comparison.largestFraction, c.fraction);
+    comparison.variables.push_back(std::move(c));
   }
   comparison.passed = !comparison.variables.empty() &&
                       std::all_of(comparison.variables.begin(), comparison.variables.end(),
                                   [](const VariableComparison& v) { return v.passed; });
   return comparison;
+}
+
+ComparisonResult compareWithReference(const TimeSeries& result, const TimeSeries& reference,
+                                      const std::map<std::string, Interpolation>& interpolation,
+                                      const ComparisonSettings& settings) {
+  result.requireConsistent();
+  StreamingComparison comparison(reference, result.names, interpolation, settings);
+  std::vector<double> row(result.names.size() + 1);
+  for (std::size_t r = 0; r < result.rows(); ++r) {
+    row[0] = result.time[r];
+    for (std::size_t c = 0; c < result.names.size(); ++c) row[c + 1] = result.columns[c][r];
+    comparison.add(row);
+  }
+  return comparison.result();
 }
 
 }  // namespace flexarm::check

@@ -21,6 +21,9 @@
 // comparisons would let a NaN pass). Beside the verdict each variable gets the largest deviation
 // of the result, resampled at the reference's own times, from the reference: the band says
 // whether two tools agree, the deviation how closely.
+//
+// The result is compared row by row as it arrives (StreamingComparison): only the reference and
+// its bands are held, so the comparison of an experiment of any length takes the same memory.
 #include <cstddef>
 #include <map>
 #include <optional>
@@ -73,6 +76,38 @@ struct ComparisonResult {
   std::vector<std::string> notInResult;       // reference columns the result does not have
   double largestFraction = 0.0;               // FMPy's rel_out
   bool passed = false;                        // every compared variable passed, and at least one was compared
+};
+
+// The comparison of result rows that arrive one at a time, in time order: time first, then the
+// variables `resultNames` in that order. Holds the reference's bands and, per variable, the last
+// row; add() costs O(log bandPoints) per variable.
+class StreamingComparison {
+ public:
+  // `interpolation` gives the kind per variable name (Linear when absent). Throws
+  // flexarm::Error(InvalidArgument) when the reference's columns do not match its times.
+  StreamingComparison(const TimeSeries& reference, const std::vector<std::string>& resultNames,
+                      const std::map<std::string, Interpolation>& interpolation = {},
+                      const ComparisonSettings& settings = {});
+  StreamingComparison(const StreamingComparison&) = delete;
+  StreamingComparison& operator=(const StreamingComparison&) = delete;
+  ~StreamingComparison();
+
+  // One row; throws flexarm::Error(InvalidArgument) when it has not 1 + resultNames.size() values.
+  void add(std::span<const double> row);
+  std::size_t rows() const { return rows_; }
+  double lastTime() const { return lastTime_; }  // of the last row added (NaN before the first)
+  // The comparison of the rows so far.
+  ComparisonResult result() const;
+
+ private:
+  struct Variable;
+  const TimeSeries& reference_;
+  ComparisonSettings settings_;
+  std::size_t width_ = 0;
+  std::vector<Variable> variables_;
+  std::vector<std::string> notInResult_;
+  std::size_t rows_ = 0;
+  double lastTime_;
 };
 
 // Compares every reference column that the result also has. `interpolation` gives the kind per

@@ -5,6 +5,7 @@
 // NaN (an FMU may record NaN on purpose); +0 and -0 are equal, as in IEEE comparison.
 #include <cstddef>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -29,5 +30,34 @@ struct RowDifference {
 // rows, else nothing.
 std::optional<RowDifference> firstRowDifference(const Rows& first, const Rows& second,
                                                 const std::vector<VariableRef>& recorded);
+
+// The first cell of two rows (time first, then `recorded`) that differs, else nothing.
+std::optional<RowDifference> firstCellDifference(std::span<const double> first, std::span<const double> second,
+                                                 const std::vector<VariableRef>& recorded);
+
+// How far a repeated run strays from the first, cell by cell (both rows: time, then `recorded`):
+// the largest difference relative to the larger of the variable's largest magnitude over the first
+// run and the repeated value, which keeps a value passing through zero from looking far off.
+// Every row of the first run is observed before the first comparison; a comparer serves one
+// repeat (make another for the next).
+class RelativeDifference {
+ public:
+  explicit RelativeDifference(const std::vector<VariableRef>& recorded);
+  void observeFirst(std::span<const double> first);
+  void compare(std::span<const double> first, std::span<const double> repeat);
+  bool identical() const { return !first_; }
+  const std::optional<RowDifference>& firstDifference() const { return first_; }
+  // The largest relative difference and where: cell and values (NaN against a number: infinite).
+  double largest() const { return largest_; }
+  const RowDifference& largestAt() const { return largestAt_; }
+  double scaleOf(const std::string& variable) const;
+
+ private:
+  const std::vector<VariableRef>& recorded_;
+  std::vector<double> scale_;  // per column, time first
+  std::optional<RowDifference> first_;
+  double largest_ = 0.0;
+  RowDifference largestAt_;
+};
 
 }  // namespace flexarm::check

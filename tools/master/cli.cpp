@@ -337,6 +337,10 @@ Command parseCheck(ArgumentCursor& cursor) {
       check.maxOutsideFraction = fraction(name, cursor.valueOf(option));
     } else if (name == "--timeout") {
       check.timeoutSeconds = positiveNumber(name, cursor.valueOf(option));
+    } else if (name == "--probe-timeout") {
+      check.probeTimeoutSeconds = positiveNumber(name, cursor.valueOf(option));
+    } else if (name == "--budget") {
+      check.budgetSeconds = positiveNumber(name, cursor.valueOf(option));
     } else {
       return false;
     }
@@ -437,7 +441,7 @@ const std::string& mainUsage() {
       "  pack SYSTEM.ssd [-o F.ssp] write the system and its FMUs and .ssv files as one .ssp\n"
       "  report [--out DIR]         the model beside the seeds' figures: an HTML page of figures\n"
       "  info FMU                   describe an FMU: model, capabilities, variables\n"
-      "  check FMU [options]        check an FMI 2.0 co-simulation FMU against the standard\n"
+      "  check FMU [options]        check an FMI 2.0 FMU against the standard\n"
       "  help [COMMAND]             this text, or the help of a command\n"
       "options:\n"
       "  --help, -h                 this text\n"
@@ -494,22 +498,25 @@ const std::string& infoUsage() {
 const std::string& checkUsage() {
   static const std::string text =
       "usage: flexarm check FMU [options]\n"
-      "  Checks any FMI 2.0 co-simulation FMU against the standard and prints every finding as\n"
+      "  Checks any FMI 2.0 FMU (co-simulation, Model Exchange or both) against the standard and\n"
+      "  prints every finding as\n"
       "  'severity [rule, FMI 2.0 section] location: message', then a summary line:\n"
       "  archive      entry names, links, modelDescription.xml, binaries/linux64/<id>.so (2.3)\n"
       "  platforms    every binaries/<platform>/ folder: a known platform (win64, linux64,\n"
       "               aarch64-linux, ...) with its <id>.dll/.so present and an ELF or PE header\n"
       "               for its machine; the host's own binary is loaded by the next stages\n"
       "  description  fmiVersion, XML schema, the semantic rules of section 2.2\n"
-      "  binary       it loads and exports every function; version \"2.0\", platform \"default\"\n"
+      "  binary       it loads and exports every function of its interfaces; version \"2.0\",\n"
+      "               platform \"default\"\n"
       "  runtime      wrong GUID refused, instance name copied, the calling sequence over the\n"
       "               default experiment in two drives (the master's: set, read, step; the\n"
       "               after-step drive of FMPy and fmusim: set, step, read), reading changes\n"
       "               nothing the FMU computes, Discard through the status getters, FMU-state\n"
-      "               round trip, forbidden calls (2.1, 4.2); every call into the FMU runs in a\n"
-      "               child process, so a crash is a finding\n"
+      "               round trip, forbidden calls (2.1, 4.2); a Model Exchange FMU is run by the\n"
+      "               checker's CVODE with its events (3.2); every call into the FMU runs in a\n"
+      "               child process, so a crash or a hang is a finding\n"
       "  comparison   with --reference: the FMI cross-check rule (FMPy's validate_result), for\n"
-      "               both drives\n"
+      "               every drive\n"
       "An error breaks a \"must\" of the standard; a warning is allowed by the standard but\n"
       "worth knowing (each message says why it is only a warning).\n"
       "options:\n"
@@ -530,7 +537,11 @@ const std::string& checkUsage() {
       "                             (default 0.1)\n"
       "  --max-outside F            a variable fails with this fraction of its samples outside the\n"
       "                             band (default 0.1)\n"
-      "  --timeout S                seconds each child process may take (default 300)\n"
+      "  --timeout S                seconds a call into the FMU may take before it counts as\n"
+      "                             hanging (default 60)\n"
+      "  --probe-timeout S          the same for the forbidden calls of the probes (default 5)\n"
+      "  --budget S                 seconds the whole check may take; what has not run by then\n"
+      "                             is named and not checked (default 600)\n"
       "  --help, -h                 this text\n"
       "Exit status 0 when no finding is an error (with --strict: no error and no warning),\n"
       "1 otherwise.\n";

@@ -46,7 +46,9 @@ struct CheckCommand {
   std::optional<std::filesystem::path> optionsFile;
   std::optional<double> tolerance;           // band half-width as a fraction of the reference's range
   std::optional<double> maxOutsideFraction;  // a variable fails with this fraction of samples outside
-  std::optional<double> timeoutSeconds;      // per child process
+  std::optional<double> timeoutSeconds;      // a call into the FMU that does not return for this long hangs
+  std::optional<double> probeTimeoutSeconds; // the same for a call-sequence probe
+  std::optional<double> budgetSeconds;       // the whole check
   bool strict = false;                       // --strict: warnings count as errors
 };
 

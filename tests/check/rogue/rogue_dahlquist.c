@@ -9,6 +9,8 @@
      ROGUE_CRASHES_ON_EARLY_STEP  fmi2DoStep before initialisation raises SIGSEGV
      ROGUE_HANGS_ON_EARLY_EXIT    fmi2ExitInitializationMode without Enter never returns
      ROGUE_DISCARDS_AFTER_ONE_SECOND  fmi2DoStep from t >= 1 s returns fmi2Discard
+     ROGUE_LOGS_UNDER_MODEL_IDENTIFIER  logs under its modelIdentifier "dahlquist" rather than the
+                                  instanceName it was given (a message when initialisation begins)
      ROGUE_COMPUTES_ON_READ       the step obeys the tunable parameter hold as it was when x was
                                   last read with fmi2GetReal, not as fmi2SetBoolean last set it:
                                   a result that depends on when the importer reads
@@ -100,6 +102,13 @@ ROGUE_EXPORT fmi2Status fmi2SetupExperiment(fmi2Component c, fmi2Boolean toleran
 }
 
 ROGUE_EXPORT fmi2Status fmi2EnterInitializationMode(fmi2Component c) {
+#ifdef ROGUE_LOGS_UNDER_MODEL_IDENTIFIER
+  if (c != NULL) {
+    const Instance* instance = (const Instance*)c;
+    instance->callbacks->logger(instance->callbacks->componentEnvironment, "dahlquist", fmi2OK, "logEvents", "%s",
+                                "entering initialization mode");
+  }
+#endif
 #ifdef ROGUE_KEEPS_NAME_POINTER
   if (c != NULL) {
     const Instance* instance = (const Instance*)c;
