@@ -7,6 +7,7 @@ add_library(flexarm_two_link STATIC
   link_modes.cpp
   static_deflection.cpp
   rigid_dynamics.cpp
+  coupled_dynamics.cpp
   arm.cpp
   cvode_stepper.cpp
   manoeuvre.cpp)

@@ -3,14 +3,11 @@
 #include <cmath>
 
 #include "common/error.hpp"
-#include "model/two_link/gauss_legendre.hpp"
 #include "model/two_link/rigid_dynamics.hpp"
 #include "model/two_link/static_deflection.hpp"
 
 namespace flexarm::model::two_link {
 namespace {
-
-constexpr int kQuadraturePoints = 24;
 
 Eigen::Matrix2d rotation(double angle) {
   const double c = std::cos(angle), s = std::sin(angle);
@@ -18,9 +15,6 @@ Eigen::Matrix2d rotation(double angle) {
   r << c, -s, s, c;
   return r;
 }
-
-// S = dR/dangle R^T: a quarter turn counter-clockwise.
-Eigen::Vector2d quarterTurn(const Eigen::Vector2d& v) { return {-v(1), v(0)}; }
 
 }  // namespace
 
@@ -30,18 +24,9 @@ TwoLinkArm::TwoLinkArm(const TwoLinkParameters& parameters) : parameters_(parame
   const auto& p = parameters_;
   modes1_ = computeLinkModes(p.link1, p.link1TipMass(), n, p.shearCorrection);  // seed eq 42
   modes2_ = computeLinkModes(p.link2, p.link2TipMass(), n, p.shearCorrection);
-  auto particles = [&](const LinkParameters& link, const LinkModes& modes, double tipMass) {
-    std::vector<Particle> out;
-    const QuadratureRule rule = gaussLegendre(kQuadraturePoints, 0.0, link.length);
-    for (std::size_t k = 0; k < rule.nodes.size(); ++k)
-      out.push_back({rule.nodes[k], rule.weights[k] * link.massPerLength(), modes.shape(rule.nodes[k])});
-    if (tipMass > 0.0) out.push_back({link.length, tipMass, modes.shape(link.length)});
-    return out;
-  };
   // In the coupled formulation link 2 is a distributed body, not a tip mass: link 1 carries only
   // actuator 2 as a lumped mass. The tip-mass modes remain a good basis (De Luca & Siciliano 1991).
-  link1Particles_ = particles(p.link1, modes1_, p.actuatorMass);
-  link2Particles_ = particles(p.link2, modes2_, p.payloadMass);
+  coupled_ = CoupledDynamics(p, modes1_, modes2_);
   tipShape1_ = modes1_.shape(p.link1.length);
   tipSlope1_ = modes1_.slope(p.link1.length);
   tipShape2_ = modes2_.shape(p.link2.length);
@@ -50,63 +35,12 @@ TwoLinkArm::TwoLinkArm(const TwoLinkParameters& parameters) : parameters_(parame
 
 CoupledTerms TwoLinkArm::coupledTerms(const Eigen::Ref<const Eigen::VectorXd>& q,
                                       const Eigen::Ref<const Eigen::VectorXd>& qDot) const {
-  const Eigen::Index n = modeCount(), size = coordinateCount();
+  const Eigen::Index size = coordinateCount();
   if (q.size() != size || qDot.size() != size)
     throw Error(ErrorCode::InvalidArgument, "TwoLinkArm::coupledTerms: coordinates have the wrong size");
-  const double g = parameters_.gravity;
-  const auto d1 = q.segment(2, n), d2 = q.segment(2 + n, n);
-  const auto d1Dot = qDot.segment(2, n), d2Dot = qDot.segment(2 + n, n);
-  const double w1 = qDot(0);
-  const Eigen::Matrix2d r1 = rotation(q(0));
-  const double alpha = q(0) + tipSlope1_.dot(d1) + q(1);  // seed section 3.2.2
-  const double alphaDot = w1 + tipSlope1_.dot(d1Dot) + qDot(1);
-  const Eigen::Matrix2d r2 = rotation(alpha);
-
-  CoupledTerms t;
-  t.mass = Eigen::MatrixXd::Zero(size, size);
-  t.velocity = Eigen::VectorXd::Zero(size);
-  t.gravity = Eigen::VectorXd::Zero(size);
-  Eigen::MatrixXd jacobian(2, size);
-  // Lagrange's equations of a set of particles: M = sum m J^T J, h = sum m J^T (dJ/dt qDot),
-  // g = sum m g dy/dq, with p(q) linear in the deflections (no foreshortening).
-  auto addParticle = [&](double m, const Eigen::Vector2d& position, const Eigen::Vector2d& velocityProduct) {
-    t.mass.noalias() += m * jacobian.transpose() * jacobian;
-    t.velocity.noalias() += m * jacobian.transpose() * velocityProduct;
-    t.gravity.noalias() += m * g * jacobian.row(1).transpose();
-    t.gravityEnergy += m * g * position(1);
-  };
-  for (const Particle& particle : link1Particles_) {
-    const Eigen::Vector2d r(particle.x, particle.phi.dot(d1)), rDot(0.0, particle.phi.dot(d1Dot));
-    jacobian.setZero();
-    jacobian.col(0) = r1 * quarterTurn(r);
-    jacobian.block(0, 2, 2, n) = r1.col(1) * particle.phi.transpose();
-    addParticle(particle.mass, r1 * r, r1 * (-w1 * w1 * r + 2.0 * w1 * quarterTurn(rDot)));
-  }
-  const Eigen::Vector2d re(parameters_.link1.length, tipShape1_.dot(d1)), reDot(0.0, tipShape1_.dot(d1Dot));
-  const Eigen::Vector2d elbow = r1 * re;
-  const Eigen::Vector2d elbowVelocityProduct = r1 * (-w1 * w1 * re + 2.0 * w1 * quarterTurn(reDot));
-  for (const Particle& particle : link2Particles_) {
-    const Eigen::Vector2d s(particle.x, particle.phi.dot(d2)), sDot(0.0, particle.phi.dot(d2Dot));
-    const Eigen::Vector2d turned = r2 * quarterTurn(s);
-    jacobian.setZero();
-    jacobian.col(0) = r1 * quarterTurn(re) + turned;
-    jacobian.col(1) = turned;
-    jacobian.block(0, 2, 2, n) = r1.col(1) * tipShape1_.transpose() + turned * tipSlope1_.transpose();
-    jacobian.block(0, 2 + n, 2, n) = r2.col(1) * particle.phi.transpose();
-    addParticle(particle.mass, elbow + r2 * s,
-                elbowVelocityProduct + r2 * (-alphaDot * alphaDot * s + 2.0 * alphaDot * quarterTurn(sDot)));
-  }
-  // Bodies that only turn: J a a^T with a the gradient of their angle (linear in q: no h term).
-  Eigen::VectorXd angle = Eigen::VectorXd::Zero(size);
-  angle(0) = 1.0;
-  t.mass += parameters_.hub1Inertia * angle * angle.transpose();
-  angle.segment(2, n) = tipSlope1_;
-  t.mass += parameters_.actuatorInertia * angle * angle.transpose();
-  angle(1) = 1.0;
-  t.mass += parameters_.hub2Inertia * angle * angle.transpose();
-  angle.segment(2 + n, n) = tipSlope2_;
-  t.mass += parameters_.payloadInertia * angle * angle.transpose();
-  return t;
+  CoupledEvaluation e;
+  coupled_.evaluate(q, qDot, e);
+  return {e.mass, e.velocity, e.gravity, e.gravityEnergy};
 }
 
 Eigen::VectorXd TwoLinkArm::elasticForce(const Eigen::Ref<const Eigen::VectorXd>& q,
@@ -123,13 +57,7 @@ Eigen::VectorXd TwoLinkArm::elasticForce(const Eigen::Ref<const Eigen::VectorXd>
 
 void TwoLinkArm::coupledDerivative(const Eigen::Ref<const Eigen::VectorXd>& state, const Eigen::Vector2d& torque,
                                    Eigen::Ref<Eigen::VectorXd> stateDot) const {
-  const Eigen::Index size = coordinateCount();
-  const auto q = state.head(size), qDot = state.tail(size);
-  const CoupledTerms t = coupledTerms(q, qDot);
-  Eigen::VectorXd force = -t.velocity - t.gravity - elasticForce(q, qDot);
-  force.head<2>() += torque;
-  stateDot.head(size) = qDot;
-  stateDot.tail(size) = t.mass.llt().solve(force);
+  coupled_.derivative(state, torque, stateDot);
 }
 
 void TwoLinkArm::decoupledDerivative(const Eigen::Ref<const Eigen::VectorXd>& state, const Eigen::Vector2d& torque,
@@ -172,7 +100,8 @@ Observation TwoLinkArm::observe(const Eigen::Ref<const Eigen::VectorXd>& state) 
   const double e2 = 0.5 * (modes2_.modalStiffness.cwiseProduct(d2).dot(d2));
   o.elasticEnergy = e1 + e2;
   if (parameters_.formulation == Formulation::Coupled) {
-    const CoupledTerms t = coupledTerms(q, qDot);
+    CoupledEvaluation t;
+    coupled_.evaluate(q, qDot, t);
     o.kineticEnergy = 0.5 * qDot.dot(t.mass * qDot);
     o.gravityEnergy = t.gravityEnergy;
   } else {

@@ -12,6 +12,7 @@
 #include <Eigen/Dense>
 #include <vector>
 
+#include "model/two_link/coupled_dynamics.hpp"
 #include "model/two_link/link_modes.hpp"
 #include "model/two_link/parameters.hpp"
 
@@ -62,14 +63,9 @@ class TwoLinkArm {
                             const Eigen::Ref<const Eigen::VectorXd>& qDot) const;
 
  private:
-  struct Particle {
-    double x;             // m along the link
-    double mass;          // kg (quadrature weight times rho A, or a lumped mass)
-    Eigen::VectorXd phi;  // mode shapes at x
-  };
   TwoLinkParameters parameters_;
   LinkModes modes1_, modes2_;
-  std::vector<Particle> link1Particles_, link2Particles_;  // the payload and actuator 2 included
+  CoupledDynamics coupled_;  // the coupled formulation's M, h, g in closed form
   Eigen::VectorXd tipShape1_, tipSlope1_, tipShape2_, tipSlope2_;
 
   void decoupledDerivative(const Eigen::Ref<const Eigen::VectorXd>& state, const Eigen::Vector2d& torque,
