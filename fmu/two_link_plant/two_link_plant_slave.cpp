@@ -34,7 +34,7 @@ constexpr std::uint32_t kJointAngle1 = 50, kJointAngle2 = 51, kJointVelocity1 = 
 constexpr std::uint32_t kFrequency = 70;  // 70..72 link 1, 73..75 link 2
 constexpr std::uint32_t kStatic1 = 76, kStatic2 = 77, kHolding1 = 78, kHolding2 = 79;
 // Integer / Enumeration space.
-constexpr std::uint32_t kModeCount = 1, kFormulation = 2, kMaxSolverSteps = 3;
+constexpr std::uint32_t kModeCount = 1, kFormulation = 2, kMaxSolverSteps = 3, kSolver = 4;
 // Boolean space.
 constexpr std::uint32_t kShearCorrection = 1;
 }  // namespace vr
@@ -99,12 +99,15 @@ const VariableTable<V>& twoLinkTable() {
                     .describe("decoupled: seed 002 eqs 33, 52-59; coupled: one Lagrangian over angles and modes"));
     t.push_back(variable("shearCorrection", vr::kShearCorrection, &V::shearCorrection).parameter()
                     .describe("Lower the modal frequencies by shear deformation (seed 002 eqs 23-30)"));
+    t.push_back(variable("solver", vr::kSolver, &V::solver).parameter().enumeration("flexarm.TwoLinkSolver").range(1, 2)
+                    .describe("exponential: exprb43 about the nearest grid pose, the fast modes exact; cvode: BDF"));
     t.push_back(variable("relativeTolerance", vr::kRelativeTolerance, &V::relativeTolerance).parameter()
-                    .range(1e-14, 0.1).describe("CVODE relative tolerance (fmi2SetupExperiment's tolerance overrides it)"));
+                    .range(1e-14, 0.1).describe("Relative tolerance: CVODE's, or the exponential solver's substep "
+                                                "1 ms sqrt(r / 1e-8) (fmi2SetupExperiment's tolerance overrides it)"));
     t.push_back(variable("absoluteTolerance", vr::kAbsoluteTolerance, &V::absoluteTolerance).parameter()
-                    .range(1e-20, 1).describe("CVODE absolute tolerance"));
+                    .range(1e-20, 1).describe("CVODE absolute tolerance (solver = cvode)"));
     t.push_back(variable("maxSolverSteps", vr::kMaxSolverSteps, &V::maxSolverSteps).parameter().range(1, 100000000)
-                    .describe("CVODE internal steps allowed per communication step; beyond it the step is discarded"));
+                    .describe("Internal steps allowed per communication step; beyond it the step is discarded"));
     t.push_back(variable("initialJointAngle[1]", vr::kInitialAngle1, &V::initialJointAngle1).parameter()
                     .unit("rad", "deg").range(-10, 10).describe("theta1 at the start (at rest, statically deflected)"));
     t.push_back(variable("initialJointAngle[2]", vr::kInitialAngle2, &V::initialJointAngle2).parameter()
@@ -176,8 +179,10 @@ deflection, with modal masses, stiffnesses and damping of eqs 39, 42 and 43.</p>
 inertia coupling between rigid and elastic motion and the slope at link 1's tip turning link 2 (De Luca and
 Siciliano 1991). <code>decoupled</code>: the seed's model, rigid Lagrange-Euler motion (eq 33) with each link's
 modes driven by it (eqs 52-59) and the static deflection of eqs 46 and 49 added.</p>
-<p>Integrated by SUNDIALS CVODE (BDF, Newton, dense, difference-quotient Jacobian), the torques held over each
-step. The arm starts at rest at <code>initialJointAngle</code>, statically deflected; <code>holdingTorque</code>
+<p>Integrated, the torques held over each step, by <code>solver = exponential</code> (the default): the
+exponential Rosenbrock method exprb43 with its linear part frozen at the arm's linearisation about the nearest
+pose of a 0.1 rad grid, which advances the fast modes exactly; or <code>cvode</code>: SUNDIALS CVODE (BDF,
+Newton, dense, difference-quotient Jacobian) at the given tolerances. The arm starts at rest at <code>initialJointAngle</code>, statically deflected; <code>holdingTorque</code>
 holds it there. State: joint angles, modal coordinates (m) and their rates; docs/two_link.md.</p>)";
 
 md::ModelInfo twoLinkInfo(const std::vector<md::VariableDeclaration>& declarations) {
@@ -195,7 +200,12 @@ md::ModelInfo twoLinkInfo(const std::vector<md::VariableDeclaration>& declaratio
   formulation.type = md::VariableType::Enumeration;
   formulation.items = {{"decoupled", 1, "seed 002 eqs 33 and 52-59"},
                        {"coupled", 2, "one Lagrangian over joint angles and modal coordinates"}};
-  info.typeDefinitions = {formulation};
+  md::SimpleType solver;
+  solver.name = "flexarm.TwoLinkSolver";
+  solver.type = md::VariableType::Enumeration;
+  solver.items = {{"exponential", 1, "exprb43 about the nearest grid pose, the fast modes advanced exactly"},
+                  {"cvode", 2, "SUNDIALS CVODE BDF at relativeTolerance and absoluteTolerance"}};
+  info.typeDefinitions = {formulation, solver};
   return info;
 }
 
@@ -243,15 +253,18 @@ void TwoLinkPlantSlave::setupExperiment(const ExperimentSetup& setup) { setupTol
 TwoLinkPlantSlave::Model& TwoLinkPlantSlave::modelForCurrentParameters() {
   const tl::TwoLinkParameters p = armParameters();
   const model::CvodeOptions o = cvodeOptions();
-  const bool same = model_ && model_->parameters == p && model_->options.relativeTolerance == o.relativeTolerance &&
+  const bool same = model_ && model_->parameters == p && model_->solver == vars_.solver &&
+                    model_->options.relativeTolerance == o.relativeTolerance &&
                     model_->options.absoluteTolerance == o.absoluteTolerance &&
                     model_->options.maxStepsPerCall == o.maxStepsPerCall;
   if (!same) {
     Model m;
     m.parameters = p;
     m.options = o;
+    m.solver = vars_.solver;
     m.arm = std::make_unique<tl::TwoLinkArm>(p);  // validates, naming the parameter
-    m.stepper = std::make_unique<tl::TwoLinkCvodeStepper>(*m.arm, o);
+    m.stepper = tl::makeTwoLinkStepper(vars_.solver == 2 ? tl::TwoLinkSolver::Cvode : tl::TwoLinkSolver::Exponential,
+                                       *m.arm, o);
     model_ = std::move(m);
   }
   return *model_;
@@ -276,8 +289,9 @@ void TwoLinkPlantSlave::publishCalculatedParameters() {
 
 void TwoLinkPlantSlave::publishOutputs() {
   const tl::TwoLinkArm& arm = *model_->arm;
-  const Eigen::VectorXd x =
-      initialized_ ? state_ : arm.equilibriumState({vars_.initialJointAngle1, vars_.initialJointAngle2});
+  const Eigen::VectorXd rest =
+      initialized_ ? Eigen::VectorXd() : arm.equilibriumState({vars_.initialJointAngle1, vars_.initialJointAngle2});
+  const Eigen::VectorXd& x = initialized_ ? state_ : rest;
   const tl::Observation o = arm.observe(x);
   const Eigen::Index size = arm.coordinateCount();
   vars_.jointAngle1 = x(0);
@@ -319,15 +333,13 @@ void TwoLinkPlantSlave::exitInitialization() {
 }
 
 void TwoLinkPlantSlave::doStep(double, double stepSize) {
-  // The stepper leaves state_ unchanged when it throws.
-  Eigen::VectorXd next = state_;
+  // Either stepper leaves the state unchanged when it throws: it is advanced in place.
   try {
-    model_->stepper->advance(next, {vars_.torque1, vars_.torque2}, stepSize);
+    model_->stepper->advance(state_, {vars_.torque1, vars_.torque2}, stepSize);
   } catch (const Error& e) {
     if (e.code() == ErrorCode::SolverFailure || e.code() == ErrorCode::NotConverged) throw StepDiscarded(e.what());
     throw;
   }
-  state_ = next;
 }
 
 void TwoLinkPlantSlave::reset() {
@@ -342,7 +354,7 @@ void TwoLinkPlantSlave::saveState(StateWriter& writer) const {
   writer.boolean(initialized_);
   writer.boolean(setupTolerance_.has_value());
   writer.f64(setupTolerance_.value_or(0.0));
-  // The stepper restarts at every step, so the state vector is all it depends on.
+  // Either stepper's step depends only on (state, torques, step size): the state vector is all.
   if (initialized_) writer.doubles(state_.data(), static_cast<std::size_t>(state_.size()));
 }
 

@@ -8,7 +8,7 @@
 #include "fmu/fmu_definition.hpp"
 #include "fmu/slave.hpp"
 #include "model/two_link/arm.hpp"
-#include "model/two_link/cvode_stepper.hpp"
+#include "model/two_link/stepper.hpp"
 
 namespace flexarm::fmu {
 
@@ -27,6 +27,7 @@ struct TwoLinkPlantVariables {
   bool shearCorrection = false;
   double relativeTolerance = 1e-8, absoluteTolerance = 1e-10;
   std::int32_t maxSolverSteps = 500000;
+  std::int32_t solver = 1;  // 1 exponential (exprb43 about the nearest grid pose), 2 CVODE
   double initialJointAngle1 = 0.0, initialJointAngle2 = 0.0;
   // Inputs.
   double torque1 = 0.0, torque2 = 0.0;
@@ -59,8 +60,9 @@ class TwoLinkPlantSlave final : public SlaveWithVariables<TwoLinkPlantVariables>
   struct Model {
     model::two_link::TwoLinkParameters parameters;
     model::CvodeOptions options;
+    std::int32_t solver = 0;
     std::unique_ptr<model::two_link::TwoLinkArm> arm;  // on the heap: the stepper refers to it
-    std::unique_ptr<model::two_link::TwoLinkCvodeStepper> stepper;
+    std::unique_ptr<model::two_link::TwoLinkStepper> stepper;
   };
   model::two_link::TwoLinkParameters armParameters() const;
   model::CvodeOptions cvodeOptions() const;

@@ -10,6 +10,9 @@ add_library(flexarm_two_link STATIC
   coupled_dynamics.cpp
   arm.cpp
   cvode_stepper.cpp
+  phi_functions.cpp
+  exponential_stepper.cpp
+  stepper.cpp
   manoeuvre.cpp)
 target_include_directories(flexarm_two_link PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(flexarm_two_link PUBLIC flexarm_model Eigen3::Eigen SUNDIALS::cvode_static PRIVATE flexarm_warnings)

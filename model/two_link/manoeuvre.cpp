@@ -5,7 +5,6 @@
 
 #include "common/error.hpp"
 #include "model/two_link/arm.hpp"
-#include "model/two_link/cvode_stepper.hpp"
 #include "model/two_link/rigid_dynamics.hpp"
 
 namespace flexarm::model::two_link {
@@ -26,7 +25,7 @@ ManoeuvreTrace runManoeuvre(const TwoLinkParameters& parameters, const Manoeuvre
   if (!(options.step > 0.0) || !(options.endTime > 0.0) || !(options.trajectory.duration > 0.0))
     throw Error(ErrorCode::InvalidArgument, "runManoeuvre: step, endTime and duration must be positive");
   const TwoLinkArm arm(parameters);
-  TwoLinkCvodeStepper stepper(arm, options.cvode);
+  const auto stepper = makeTwoLinkStepper(options.solver, arm, options.cvode);
   Eigen::VectorXd state = arm.equilibriumState(options.trajectory.start);
   const Eigen::Index size = arm.coordinateCount();
   ManoeuvreTrace trace;
@@ -45,7 +44,7 @@ ManoeuvreTrace runManoeuvre(const TwoLinkParameters& parameters, const Manoeuvre
     trace.tipDeflection.push_back(o.tipDeflection);
     trace.endEffector.push_back(o.endEffector);
     trace.torque.push_back(torque);
-    if (k < steps) stepper.advance(state, torque, options.step);
+    if (k < steps) stepper->advance(state, torque, options.step);
   }
   return trace;
 }

@@ -2,11 +2,12 @@
 // The seed 002 manoeuvre (section 4.2.2: link 1 by +30 degrees, link 2 by -30 degrees) on either
 // formulation: a quintic joint trajectory, its rigid inverse dynamics (seed eq 33) as feedforward
 // and a weak joint PD that keeps the flexible arm, whose gravity the rigid model does not match
-// exactly, on the path. Held torques over fixed steps, integrated by CVODE.
+// exactly, on the path. Held torques over fixed steps, integrated by either two-link solver.
 #include <Eigen/Dense>
 #include <vector>
 
 #include "model/stepper.hpp"
+#include "model/two_link/stepper.hpp"
 #include "model/two_link/parameters.hpp"
 
 namespace flexarm::model::two_link {
@@ -27,6 +28,7 @@ struct ManoeuvreOptions {
   Eigen::Vector2d proportionalGain = Eigen::Vector2d(30.0, 4.0);   // N m/rad
   Eigen::Vector2d derivativeGain = Eigen::Vector2d(3.0, 0.4);      // N m s/rad
   CvodeOptions cvode{1e-9, 1e-11, 500000, 5};
+  TwoLinkSolver solver = TwoLinkSolver::Cvode;  // at the tolerances of `cvode`
 };
 
 struct ManoeuvreTrace {

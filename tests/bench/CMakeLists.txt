@@ -32,3 +32,15 @@ target_compile_definitions(performance_bench PRIVATE FLEXARM_FMU_OUTPUT_DIR="${F
 foreach(id ${fmu_ids})
   add_dependencies(performance_bench ${id}_fmu)
 endforeach()
+
+# The two-link arm's figures (docs/performance.md, docs/two_link.md): its scenarios, integrators and
+# a payload sweep; FLEXARM_TWO_LINK_PARAMETERS=FILE.ssv gives the arm (data/two_link_*_arm.ssv).
+add_executable(two_link_bench EXCLUDE_FROM_ALL two_link_bench.cpp)
+add_dependencies(benchmarks two_link_bench)
+target_link_libraries(two_link_bench PRIVATE flexarm_two_link flexarm_importer flexarm_master flexarm_sweep
+                      SUNDIALS::arkode_static benchmark::benchmark benchmark::benchmark_main flexarm_warnings)
+target_include_directories(two_link_bench PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(two_link_bench PRIVATE FLEXARM_SCENARIO_DIR="${PROJECT_BINARY_DIR}/scenarios")
+foreach(id ${fmu_ids})
+  add_dependencies(two_link_bench ${id}_fmu)
+endforeach()

@@ -6,7 +6,7 @@
 
 #include "fmu_test_support.hpp"
 #include "model/two_link/arm.hpp"
-#include "model/two_link/cvode_stepper.hpp"
+#include "model/two_link/stepper.hpp"
 
 using namespace flexarm;
 using flexarm::test::projectFmu;
@@ -27,26 +27,29 @@ struct Sample {
   double theta1, theta2, tip1, tip2, x, y;
 };
 
-std::vector<Sample> libraryRun(tl::Formulation formulation, int steps) {
+std::vector<Sample> libraryRun(tl::Formulation formulation, int steps,
+                               tl::TwoLinkSolver solver = tl::TwoLinkSolver::Exponential) {
   tl::TwoLinkParameters p;  // the FMU's start values are the library's defaults
   p.formulation = formulation;
   const tl::TwoLinkArm arm(p);
-  tl::TwoLinkCvodeStepper stepper(arm, model::CvodeOptions{1e-8, 1e-10, 500000, 5});
+  const auto stepper = tl::makeTwoLinkStepper(solver, arm, model::CvodeOptions{1e-8, 1e-10, 500000, 5});
   Eigen::VectorXd x = arm.equilibriumState(Eigen::Vector2d::Zero());
   const Eigen::Vector2d holding = arm.holdingTorque(Eigen::Vector2d::Zero());
   std::vector<Sample> out;
   for (int k = 0; k < steps; ++k) {
-    stepper.advance(x, torqueAt(k * kStep, holding), kStep);
+    stepper->advance(x, torqueAt(k * kStep, holding), kStep);
     const tl::Observation o = arm.observe(x);
     out.push_back({x(0), x(1), o.tipDeflection(0), o.tipDeflection(1), o.endEffector(0), o.endEffector(1)});
   }
   return out;
 }
 
-std::vector<Sample> fmuRun(importer::Fmi2Instance& plant, const md::ModelDescription& d, int formulation, int steps) {
+std::vector<Sample> fmuRun(importer::Fmi2Instance& plant, const md::ModelDescription& d, int formulation, int steps,
+                          int solver = 1) {
   plant.setupExperiment(std::nullopt, 0.0, steps * kStep);
   plant.enterInitializationMode();
   plant.setInteger(vr(d, "formulation"), formulation);
+  plant.setInteger(vr(d, "solver"), solver);
   plant.exitInitializationMode();
   const Eigen::Vector2d holding(plant.getReal(vr(d, "holdingTorque[1]")), plant.getReal(vr(d, "holdingTorque[2]")));
   std::vector<Sample> out;
@@ -92,6 +95,13 @@ TEST(TwoLinkPlantFmu, DecoupledRunThroughTheCAbiEqualsTheModelLibrary) {
   const importer::FmuPackage package(projectFmu("TwoLinkArm"));
   auto plant = package.instantiate("plant");
   expectSame(fmuRun(plant, package.description(), 1, 400), libraryRun(tl::Formulation::Decoupled, 400));
+}
+
+TEST(TwoLinkPlantFmu, TheCvodeSolverThroughTheCAbiEqualsTheModelLibrarysCvodeStepper) {
+  const importer::FmuPackage package(projectFmu("TwoLinkArm"));
+  auto plant = package.instantiate("plant");
+  expectSame(fmuRun(plant, package.description(), 2, 300, 2),
+             libraryRun(tl::Formulation::Coupled, 300, tl::TwoLinkSolver::Cvode));
 }
 
 TEST(TwoLinkPlantFmu, CalculatedParametersAreTheClosedFormsInInitializationMode) {

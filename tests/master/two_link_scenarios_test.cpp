@@ -14,7 +14,7 @@
 #include "controllers/two_link_lqr.hpp"
 #include "master_test_support.hpp"
 #include "model/two_link/arm.hpp"
-#include "model/two_link/cvode_stepper.hpp"
+#include "model/two_link/stepper.hpp"
 #include "tools/importer/temporary_folder.hpp"
 #include "tools/master/run.hpp"
 
@@ -68,7 +68,9 @@ Direct directLoop(bool boundBraking, bool lqr = false) {
   spec.boundBraking = boundBraking;
   const control::TwoLinkComputedTorqueDesign design = control::designTwoLinkComputedTorque(arm, spec);
   const Eigen::Vector2d kp(30, 4), kd(3, 0.4);
-  tl::TwoLinkCvodeStepper stepper(arm, flexarm::model::CvodeOptions{1e-8, 1e-10, 500000, 5});
+  // The plant FMU's default solver at its default tolerance.
+  const auto stepper = tl::makeTwoLinkStepper(tl::TwoLinkSolver::Exponential, arm,
+                                              flexarm::model::CvodeOptions{1e-8, 1e-10, 500000, 5});
   Eigen::VectorXd x = arm.equilibriumState(Eigen::Vector2d::Zero());
   const Eigen::Index n = arm.coordinateCount();
   const control::TwoLinkLqrWeights weights;  // mu = 2, eta = sqrt 2
@@ -107,7 +109,7 @@ Direct directLoop(bool boundBraking, bool lqr = false) {
                       observer[i].B * Eigen::Vector2d(feedforward(j) - startTorque(j), tip(j) - startTip(j));
       }
     }
-    stepper.advance(x, torque, kStep);
+    stepper->advance(x, torque, kStep);
   }
   return out;
 }

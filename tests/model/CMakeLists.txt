@@ -24,6 +24,7 @@ endforeach()
 
 # The two-link arm of seed 002 (model/two_link/).
 foreach(t two_link_parameters_test two_link_link_modes_test two_link_static_deflection_test
-    two_link_rigid_dynamics_test two_link_arm_test two_link_formulations_test two_link_coupled_dynamics_test)
+    two_link_rigid_dynamics_test two_link_arm_test two_link_formulations_test two_link_phi_functions_test
+    two_link_coupled_dynamics_test two_link_exponential_stepper_test)
   flexarm_add_test(${t} SOURCES ${t}.cpp LIBS flexarm_two_link LABELS model)
 endforeach()

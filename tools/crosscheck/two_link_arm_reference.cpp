@@ -1,11 +1,11 @@
 // TwoLinkArm: from rest at its start values, held by the joint torques that hold it there plus two
 // pulses that swing both links; the reference is the library's coupled arm advanced by the
-// two-link CVODE stepper, the torques of t_k held over each step (what the FMU does).
+// two-link exponential stepper, the torques of t_k held over each step (what the FMU does).
 #include <cmath>
 #include <numbers>
 
 #include "model/two_link/arm.hpp"
-#include "model/two_link/cvode_stepper.hpp"
+#include "model/two_link/exponential_stepper.hpp"
 #include "tools/check/input_signals.hpp"
 #include "tools/crosscheck/cross_check_set.hpp"
 #include "tools/crosscheck/start_values.hpp"
@@ -29,7 +29,7 @@ CrossCheckSet twoLinkArmCrossCheck() {
   const check::InputSignals signals(inputs.time,
                                     {{"torque[1]", false, inputs.columns[0]}, {"torque[2]", false, inputs.columns[1]}});
 
-  tl::TwoLinkCvodeStepper stepper(arm, model::CvodeOptions{1e-8, 1e-10, 500000, 5});
+  tl::TwoLinkExponentialStepper stepper(arm);  // the FMU default: solver = exponential at rtol 1e-8
   Eigen::VectorXd x = arm.equilibriumState(Eigen::Vector2d::Zero());
   const Eigen::Index size = arm.coordinateCount();
   set.reference = emptySeries({"jointAngle[1]", "jointAngle[2]", "jointVelocity[1]", "tipDeflection[1]",
@@ -51,8 +51,8 @@ CrossCheckSet twoLinkArmCrossCheck() {
       "Input: the torques that hold the arm at rest at theta = (0, 0), plus (+0.8, -0.15) N m from 0 to 0.2 s and "
       "(-0.8, +0.15) N m from 0.2 to 0.4 s, at every communication point, 0 to 2 s, h = 1 ms.\n\n"
       "Reference: `model::two_link::TwoLinkArm` with the FMU's start values (coupled formulation, three modes per "
-      "link, docs/two_link.md), from its static equilibrium at rest, advanced by `TwoLinkCvodeStepper` (rtol 1e-8, "
-      "atol 1e-10) with the torques of t_k held over each step; outputs at t_k from `TwoLinkArm::observe`.\n";
+      "link, docs/two_link.md), from its static equilibrium at rest, advanced by `TwoLinkExponentialStepper` (the FMU's "
+      "default solver) with the torques of t_k held over each step; outputs at t_k from `TwoLinkArm::observe`.\n";
   return set;
 }
 

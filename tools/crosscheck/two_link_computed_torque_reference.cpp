@@ -4,7 +4,7 @@
 // initialisation show; the reference is the library's design evaluated at every t_k.
 #include "controllers/two_link_computed_torque.hpp"
 #include "model/two_link/arm.hpp"
-#include "model/two_link/cvode_stepper.hpp"
+#include "model/two_link/exponential_stepper.hpp"
 #include "tools/check/input_signals.hpp"
 #include "tools/crosscheck/cross_check_set.hpp"
 #include "tools/crosscheck/start_values.hpp"
@@ -35,7 +35,7 @@ CrossCheckSet twoLinkComputedTorqueCrossCheck() {
   tl::TwoLinkParameters plantParameters = twoLinkArmStartValues();
   plantParameters.formulation = tl::Formulation::Decoupled;
   const tl::TwoLinkArm plant(plantParameters);
-  tl::TwoLinkCvodeStepper stepper(plant, model::CvodeOptions{1e-8, 1e-10, 500000, 5});
+  tl::TwoLinkExponentialStepper stepper(plant);  // the FMU default: solver = exponential at rtol 1e-8
   Eigen::VectorXd x = plant.equilibriumState(start);
   const Eigen::Index size = plant.coordinateCount();
   check::TimeSeries inputs = emptySeries(

@@ -6,7 +6,7 @@
 #include "controllers/sampled_design.hpp"
 #include "controllers/two_link_lqr.hpp"
 #include "model/two_link/arm.hpp"
-#include "model/two_link/cvode_stepper.hpp"
+#include "model/two_link/exponential_stepper.hpp"
 #include "tools/crosscheck/cross_check_set.hpp"
 #include "tools/crosscheck/start_values.hpp"
 
@@ -38,7 +38,7 @@ CrossCheckSet twoLinkLqrCrossCheck() {
   }
 
   const tl::TwoLinkArm plant(twoLinkArmStartValues());
-  tl::TwoLinkCvodeStepper stepper(plant, model::CvodeOptions{1e-8, 1e-10, 500000, 5});
+  tl::TwoLinkExponentialStepper stepper(plant);  // the FMU default: solver = exponential at rtol 1e-8
   Eigen::VectorXd x = plant.equilibriumState(Eigen::Vector2d::Zero());
   const Eigen::Vector2d holding = plant.holdingTorque(Eigen::Vector2d::Zero());
   std::array<Eigen::VectorXd, 2> estimate{Eigen::VectorXd::Zero(6), Eigen::VectorXd::Zero(6)};
