@@ -19,6 +19,7 @@ add_library(flexarm_model STATIC
   arm_integrator.cpp
   cvode_stepper.cpp
   sundials_handles.cpp
+  sundials_vector_operations.cpp
   simulation.cpp
   gaussian_noise.cpp
   rig_devices.cpp
@@ -36,6 +37,7 @@ set_target_properties(flexarm_model PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE G
 set_source_files_properties(arm_parameters.cpp beam_element.cpp structural_matrices.cpp modal_analysis.cpp
   damping.cpp flexible_arm.cpp compliant_drive.cpp root_offset.cpp PROPERTIES UNITY_GROUP matrices)
 set_source_files_properties(rig_gap_study.cpp PROPERTIES UNITY_GROUP rig_gap)
+set_source_files_properties(sundials_vector_operations.cpp PROPERTIES UNITY_GROUP vector_operations)
 set_source_files_properties(stepper.cpp zoh_stepper.cpp modal_zoh_stepper.cpp arm_integrator.cpp cvode_stepper.cpp sundials_handles.cpp simulation.cpp
   bang_bang_torque.cpp gaussian_noise.cpp rig_devices.cpp rig_adapter.cpp PROPERTIES UNITY_GROUP stepping)
 target_include_directories(flexarm_model PUBLIC ${PROJECT_SOURCE_DIR})

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "common/error.hpp"
+#include "model/sundials_vector_operations.hpp"
 
 namespace flexarm::model::two_link {
 namespace {
@@ -40,6 +41,7 @@ TwoLinkCvodeStepper::TwoLinkCvodeStepper(const TwoLinkArm& arm, const CvodeOptio
   const auto n = static_cast<sunindextype>(arm.stateSize());
   state_.reset(N_VMake_Serial(n, storage_.data(), context_.get()));
   sundials::checkNotNull(state_.get(), "N_VMake_Serial");
+  sundials::useCompiledVectorOperations(state_.get());  // CVODE's vectors are clones of this one
   matrix_.reset(SUNDenseMatrix(n, n, context_.get()));
   sundials::checkNotNull(matrix_.get(), "SUNDenseMatrix");
   linearSolver_.reset(SUNLinSol_Dense(state_.get(), matrix_.get(), context_.get()));
