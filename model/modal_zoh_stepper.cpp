@@ -40,9 +40,9 @@ ModalZohStepper::ModalZohStepper(const FlexibleArm& arm)
   for (Eigen::Index i = 1; i < n; ++i) modalStateMatrix_(n + i, i) = -lambda(i) / w(i);
   modalStateMatrix_.bottomRightCorner(n, n) = -phi.transpose() * arm.dampingMatrix() * phi;
   modalInput_ = toModal_ * arm.inputVector();
-  outputColumns_.resize(2 * n, 6);
+  outputRows_.resize(6, 2 * n);
   for (int o = 0; o < 6; ++o) {
-    outputColumns_.col(o) = (arm.outputRow(kOutputs[o]) * fromModal_).transpose();
+    outputRows_.row(o) = arm.outputRow(kOutputs[o]) * fromModal_;
     feedthrough_(o) = arm.feedthrough(kOutputs[o]);
   }
   potentialWeights_ = lambda.cwiseQuotient(w.cwiseAbs2());
@@ -123,13 +123,15 @@ void ModalZohStepper::advance(Eigen::Ref<Eigen::VectorXd> modal, double torque, 
 }
 
 ArmOutputs ModalZohStepper::motionOutputs(const Eigen::Ref<const Eigen::VectorXd>& modal, double torque) const {
+  Eigen::Matrix<double, 6, 1> y = Eigen::Matrix<double, 6, 1>::Zero();
+  for (Eigen::Index j = 0; j < modal.size(); ++j) y += outputRows_.col(j) * modal(j);
   ArmOutputs out;
-  out.hubAngle = outputColumns_.col(0).dot(modal);
-  out.hubVelocity = outputColumns_.col(1).dot(modal);
-  out.tipDisplacement = outputColumns_.col(2).dot(modal);
-  out.tipDeflection = outputColumns_.col(3).dot(modal);
-  out.tipVelocity = outputColumns_.col(4).dot(modal);
-  out.tipAcceleration = outputColumns_.col(5).dot(modal) + feedthrough_(5) * torque;
+  out.hubAngle = y(0);
+  out.hubVelocity = y(1);
+  out.tipDisplacement = y(2);
+  out.tipDeflection = y(3);
+  out.tipVelocity = y(4);
+  out.tipAcceleration = y(5) + feedthrough_(5) * torque;
   return out;
 }
 

@@ -55,9 +55,9 @@ class ModalZohStepper {
   Eigen::MatrixXd toModal_, fromModal_;
   Eigen::MatrixXd modalStateMatrix_;
   Eigen::VectorXd modalInput_;
-  // The output rows of C S in modal coordinates, one contiguous column per ArmOutput, so that each
-  // output is one vectorised dot product.
-  Eigen::Matrix<double, Eigen::Dynamic, 6> outputColumns_;
+  // The output rows of C S in modal coordinates as the columns of a 6 x 2N matrix: the six outputs
+  // are one pass over z, six sums carried in registers (a fifth of six separate dot products).
+  Eigen::Matrix<double, 6, Eigen::Dynamic> outputRows_;
   Eigen::Matrix<double, 6, 1> feedthrough_;
   Eigen::VectorXd potentialWeights_;  // lambda_i / omega_i^2
   std::vector<Discretisation> cache_;  // most recently used first

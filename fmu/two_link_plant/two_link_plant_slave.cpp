@@ -219,7 +219,32 @@ const FmuDefinition& twoLinkArmFmu() {
 }
 
 TwoLinkPlantSlave::TwoLinkPlantSlave(const SlaveContext& context)
-    : SlaveWithVariables(twoLinkTable()), context_(context) {}
+    : SlaveWithVariables(twoLinkTable()), context_(context) {
+  const auto& decls = twoLinkTable().declarations();
+  for (std::size_t i = 0; i < decls.size(); ++i) {
+    if (decls[i].name == "kineticEnergy") kineticEnergyIndex_ = i;
+    if (decls[i].name == "gravityEnergy") gravityEnergyIndex_ = i;
+  }
+}
+
+// The state the outputs describe: the arm's, or before initialisation its rest at the initial angles.
+const Eigen::VectorXd& TwoLinkPlantSlave::observedState(Eigen::VectorXd& rest) const {
+  if (initialized_) return state_;
+  rest = model_->arm->equilibriumState({vars_.initialJointAngle1, vars_.initialJointAngle2});
+  return rest;
+}
+
+double TwoLinkPlantSlave::getReal(std::size_t index) const {
+  if ((index == kineticEnergyIndex_ || index == gravityEnergyIndex_) && model_ && model_->arm) {
+    if (!energies_) {
+      Eigen::VectorXd rest;
+      const tl::Observation o = model_->arm->observe(observedState(rest));
+      energies_ = {o.kineticEnergy, o.gravityEnergy};
+    }
+    return index == kineticEnergyIndex_ ? energies_->first : energies_->second;
+  }
+  return SlaveWithVariables::getReal(index);
+}
 
 tl::TwoLinkParameters TwoLinkPlantSlave::armParameters() const {
   tl::TwoLinkParameters p;
@@ -289,10 +314,10 @@ void TwoLinkPlantSlave::publishCalculatedParameters() {
 
 void TwoLinkPlantSlave::publishOutputs() {
   const tl::TwoLinkArm& arm = *model_->arm;
-  const Eigen::VectorXd rest =
-      initialized_ ? Eigen::VectorXd() : arm.equilibriumState({vars_.initialJointAngle1, vars_.initialJointAngle2});
-  const Eigen::VectorXd& x = initialized_ ? state_ : rest;
-  const tl::Observation o = arm.observe(x);
+  Eigen::VectorXd rest;
+  const Eigen::VectorXd& x = observedState(rest);
+  const tl::Observation o = arm.observe(x, false);  // the energies when read (getReal)
+  energies_.reset();
   const Eigen::Index size = arm.coordinateCount();
   vars_.jointAngle1 = x(0);
   vars_.jointAngle2 = x(1);
@@ -304,8 +329,6 @@ void TwoLinkPlantSlave::publishOutputs() {
   vars_.tipSlope2 = o.tipSlope(1);
   vars_.endEffectorX = o.endEffector(0);
   vars_.endEffectorY = o.endEffector(1);
-  vars_.kineticEnergy = o.kineticEnergy;
-  vars_.gravityEnergy = o.gravityEnergy;
   vars_.elasticEnergy = o.elasticEnergy;
 }
 
@@ -333,6 +356,7 @@ void TwoLinkPlantSlave::exitInitialization() {
 }
 
 void TwoLinkPlantSlave::doStep(double, double stepSize) {
+  energies_.reset();
   // Either stepper leaves the state unchanged when it throws: it is advanced in place.
   try {
     model_->stepper->advance(state_, {vars_.torque1, vars_.torque2}, stepSize);
@@ -348,6 +372,7 @@ void TwoLinkPlantSlave::reset() {
   state_.resize(0);
   initialized_ = false;
   setupTolerance_.reset();
+  energies_.reset();
 }
 
 void TwoLinkPlantSlave::saveState(StateWriter& writer) const {
@@ -359,6 +384,7 @@ void TwoLinkPlantSlave::saveState(StateWriter& writer) const {
 }
 
 void TwoLinkPlantSlave::restoreState(StateReader& reader) {
+  energies_.reset();
   const bool initialized = reader.boolean();
   const bool hasTolerance = reader.boolean();
   const double tolerance = reader.f64();

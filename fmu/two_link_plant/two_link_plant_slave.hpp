@@ -52,6 +52,7 @@ class TwoLinkPlantSlave final : public SlaveWithVariables<TwoLinkPlantVariables>
   void doStep(double currentTime, double stepSize) override;
   void updateOutputs() override;
   void reset() override;
+  double getReal(std::size_t index) const override;
   void saveState(StateWriter& writer) const override;
   void restoreState(StateReader& reader) override;
   bool initialized() const override { return initialized_; }
@@ -75,6 +76,11 @@ class TwoLinkPlantSlave final : public SlaveWithVariables<TwoLinkPlantVariables>
   std::optional<Model> model_;
   Eigen::VectorXd state_;  // the arm's state (model/two_link/arm.hpp), once initialised
   bool initialized_ = false;
+  // The kinetic and gravity energies are computed when read (in the coupled formulation as dear as
+  // a right-hand side): a pure function of the state, so when they are computed changes nothing.
+  std::size_t kineticEnergyIndex_ = 0, gravityEnergyIndex_ = 0;
+  mutable std::optional<std::pair<double, double>> energies_;  // reset when the outputs are published
+  const Eigen::VectorXd& observedState(Eigen::VectorXd& rest) const;
 };
 
 const FmuDefinition& twoLinkArmFmu();

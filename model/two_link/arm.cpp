@@ -88,7 +88,7 @@ void TwoLinkArm::derivative(const Eigen::Ref<const Eigen::VectorXd>& state, cons
   else decoupledDerivative(state, torque, stateDot);
 }
 
-Observation TwoLinkArm::observe(const Eigen::Ref<const Eigen::VectorXd>& state) const {
+Observation TwoLinkArm::observe(const Eigen::Ref<const Eigen::VectorXd>& state, bool withEnergies) const {
   if (state.size() != stateSize()) throw Error(ErrorCode::InvalidArgument, "TwoLinkArm::observe: wrong state size");
   const Eigen::Index n = modeCount(), size = coordinateCount();
   const auto q = state.head(size), qDot = state.tail(size);
@@ -100,10 +100,7 @@ Observation TwoLinkArm::observe(const Eigen::Ref<const Eigen::VectorXd>& state) 
   const double e2 = 0.5 * (modes2_.modalStiffness.cwiseProduct(d2).dot(d2));
   o.elasticEnergy = e1 + e2;
   if (parameters_.formulation == Formulation::Coupled) {
-    CoupledEvaluation t;
-    coupled_.evaluate(q, qDot, t);
-    o.kineticEnergy = 0.5 * qDot.dot(t.mass * qDot);
-    o.gravityEnergy = t.gravityEnergy;
+    if (withEnergies) coupled_.energies(state, o.kineticEnergy, o.gravityEnergy);
   } else {
     // Seed eqs 45 and 48: the static deflection added to the dynamic one, for the gravity normal
     // to each link at its present angle.

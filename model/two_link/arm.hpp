@@ -51,7 +51,9 @@ class TwoLinkArm {
   // xDot = f(x, tau) with the joint torques held.
   void derivative(const Eigen::Ref<const Eigen::VectorXd>& state, const Eigen::Vector2d& torque,
                   Eigen::Ref<Eigen::VectorXd> stateDot) const;
-  Observation observe(const Eigen::Ref<const Eigen::VectorXd>& state) const;
+  // withEnergies = false may leave kineticEnergy and gravityEnergy at 0 (in the coupled
+  // formulation they cost as much as a right-hand side; the elastic energy is always there).
+  Observation observe(const Eigen::Ref<const Eigen::VectorXd>& state, bool withEnergies = true) const;
   double totalEnergy(const Eigen::Ref<const Eigen::VectorXd>& state) const;
 
   // The arm at rest at joint angles theta under gravity (coupled: the deflection solving

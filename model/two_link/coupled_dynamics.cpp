@@ -251,4 +251,23 @@ void CoupledDynamics::derivative(const Eigen::Ref<const Eigen::VectorXd>& state,
   }
 }
 
+void CoupledDynamics::energies(const Eigen::Ref<const Eigen::VectorXd>& state, double& kinetic,
+                               double& gravity) const {
+  const int size = 2 + 2 * modeCount_;
+  if (state.size() != 2 * size)
+    throw Error(ErrorCode::InvalidArgument, "CoupledDynamics::energies: state has the wrong size");
+  auto run = [&](auto fixed) {
+    evaluateFixed(state.data(), state.data() + size, fixed);
+    const auto rates = state.tail(size);
+    kinetic = 0.5 * rates.dot(fixed.mass * rates);
+    gravity = fixed.gravityEnergy;
+  };
+  switch (modeCount_) {
+    case 1: run(Fixed<1>{}); break;
+    case 2: run(Fixed<2>{}); break;
+    case 3: run(Fixed<3>{}); break;
+    default: run(Fixed<4>{}); break;
+  }
+}
+
 }  // namespace flexarm::model::two_link

@@ -57,6 +57,9 @@ class CoupledDynamics {
   void derivative(const Eigen::Ref<const Eigen::VectorXd>& state, const Eigen::Vector2d& torque,
                   Eigen::Ref<Eigen::VectorXd> stateDot) const;
 
+  // 1/2 qDot' M(q) qDot and the gravity energy at x = [q; qDot], without the rest of evaluate().
+  void energies(const Eigen::Ref<const Eigen::VectorXd>& state, double& kinetic, double& gravity) const;
+
   const LinkMoments& moments(int link) const { return link == 1 ? link1_ : link2_; }
 
   // The same at a mode count fixed at compile time (N = 1..4): fixed-size storage throughout.
