@@ -46,11 +46,32 @@ long gridIndex(double angle, double grid) {
   return std::lround(wrapped / grid);
 }
 
+// The arm at rest at `theta` and the torques that hold it: its static equilibrium where the fixed
+// point of K q = -g_q(q) converges; else (a flexible arm under a heavy payload, far from the
+// horizontal) the first-order sag q = -K^-1 g_q(theta, 0) and the joint torques of gravity there.
+// L is only the linearisation the method runs about: it need not be exact, only near.
+std::pair<Eigen::VectorXd, Eigen::Vector2d> restAt(const TwoLinkArm& arm, const Eigen::Vector2d& theta) {
+  try {
+    return {arm.equilibriumState(theta), arm.holdingTorque(theta)};
+  } catch (const Error& e) {
+    if (e.code() != ErrorCode::NotConverged) throw;
+  }
+  const Eigen::Index n = arm.modeCount(), size = arm.coordinateCount();
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(size);
+  q.head<2>() = theta;
+  const Eigen::VectorXd still = Eigen::VectorXd::Zero(size);
+  const Eigen::VectorXd g = arm.coupledTerms(q, still).gravity;
+  q.segment(2, n) = -g.segment(2, n).cwiseQuotient(arm.modes(1).modalStiffness);
+  q.segment(2 + n, n) = -g.segment(2 + n, n).cwiseQuotient(arm.modes(2).modalStiffness);
+  Eigen::VectorXd state = Eigen::VectorXd::Zero(2 * size);
+  state.head(size) = q;
+  return {state, arm.coupledTerms(q, still).gravity.head<2>()};
+}
+
 // df/dx by central differences at the arm's rest pose `theta` under its holding torques. L need not
 // be the exact Jacobian (the method is consistent for any L); it must only be near it.
 Eigen::MatrixXd linearisation(const TwoLinkArm& arm, const Eigen::Vector2d& theta) {
-  const Eigen::VectorXd rest = arm.equilibriumState(theta);
-  const Eigen::Vector2d holding = arm.holdingTorque(theta);
+  const auto [rest, holding] = restAt(arm, theta);
   const Eigen::Index n = arm.stateSize();
   Eigen::MatrixXd jacobian(n, n);
   Eigen::VectorXd up(n), down(n), x = rest;

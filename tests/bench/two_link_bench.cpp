@@ -314,13 +314,14 @@ BENCHMARK_CAPTURE(twoLinkIntegrator, dormandPrince5, "dormandPrince5")->Unit(ben
 BENCHMARK_CAPTURE(twoLinkIntegrator, verner6, "verner6")->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK_CAPTURE(twoLinkIntegrator, fehlberg8, "fehlberg8")->Unit(benchmark::kMillisecond)->Iterations(1);
 
-// 1000 cases of two_link_lqr.ssd over the payload, 0 to 0.999 kg, two worker threads.
+// 1000 cases of two_link_lqr.ssd over the payload, 0 to 0.4995 kg, two worker threads (heavier
+// payloads leave the seed-fitted arm without a static equilibrium the arm model finds).
 void twoLinkSweep(benchmark::State& state) {
   const master::LoadedSystem system = master::loadSystem(scenario("two_link_lqr.ssd"));
   master::SweepCommand command;
   command.run.systemFile = scenario("two_link_lqr.ssd");
   if (const auto file = parameterFile()) command.run.parameterFiles.push_back(*file);
-  command.vary = {"plant.payloadMass=0:0.001:0.999"};
+  command.vary = {"plant.payloadMass=0:0.0005:0.4995"};
   const fs::path out = fs::temp_directory_path() / ("flexarm_bench_two_link_sweep_" + std::to_string(getpid()) + ".csv");
   command.output = out;
   sweep::StudySpec spec = sweep::studySpecOf(command, system);

@@ -9,6 +9,7 @@
 
 #include "common/error.hpp"
 #include "model/two_link/manoeuvre.hpp"
+#include "model/two_link/stepper.hpp"
 
 namespace flexarm::model::two_link {
 namespace {
@@ -66,6 +67,32 @@ TEST(TwoLinkExponentialStepper, OnTheArmFittedToTheSeedsPolesIsAtLeastAsAccurate
   const Gaps cvode = largestGaps(runManoeuvre(p, manoeuvre(TwoLinkSolver::Cvode, 1e-8, 1e-10)), ref);
   EXPECT_LT(exponential.angle, cvode.angle);
   EXPECT_LT(exponential.tip, cvode.tip);
+}
+
+TEST(TwoLinkExponentialStepper, StepsWhereTheStaticDeflectionsFixedPointDoesNotConverge) {
+  // The seed-fitted arm under 0.6 kg: at (0, -0.3) rad TwoLinkArm::equilibriumState finds no rest,
+  // so the stepper linearises about the first-order sag there; it still follows CVODE through the
+  // 0.2 s fall from that pose (to a few millionths of the angles it moves through).
+  TwoLinkParameters p;
+  p.link1.youngsModulus = 14.415e9;
+  p.link2.youngsModulus = 3.0592e9;
+  p.link1.dampingCoefficient = 2.0852;
+  p.link2.dampingCoefficient = 0.76466;
+  p.payloadMass = 0.6;
+  const TwoLinkArm arm(p);
+  EXPECT_THROW(arm.equilibriumState(Eigen::Vector2d(0.0, -0.3)), Error);
+  Eigen::VectorXd x = arm.equilibriumState(Eigen::Vector2d::Zero());
+  x(1) = -0.3;
+  Eigen::VectorXd y = x;
+  TwoLinkExponentialStepper exponential(arm);
+  const auto cvode = makeTwoLinkStepper(TwoLinkSolver::Cvode, arm, CvodeOptions{1e-11, 1e-13, 5000000, 5});
+  const Eigen::Vector2d torque = arm.holdingTorque(Eigen::Vector2d::Zero());
+  for (int k = 0; k < 200; ++k) {
+    exponential.advance(x, torque, 1e-3);
+    cvode->advance(y, torque, 1e-3);
+  }
+  EXPECT_LT((x.head<2>() - y.head<2>()).cwiseAbs().maxCoeff(), 1e-6);
+  EXPECT_GT(std::abs(x(1) + 0.3), 1e-3);  // it did fall
 }
 
 TEST(TwoLinkExponentialStepper, HeldByItsHoldingTorquesTheArmStaysAtRest) {
