@@ -4,8 +4,9 @@
 //   - twoLinkIntegrator: the integrators compared on the seed's manoeuvre (model/two_link/manoeuvre.hpp):
 //     microseconds per 1 ms step and the largest gaps of joint angle and tip deflection to CVODE at
 //     rtol 1e-12. The exponential stepper and CVODE restarted at each step are the plant FMU's two
-//     solvers; CVODE continued through the torque changes and ARKODE's explicit Runge-Kutta pairs
-//     (the step carried from one communication point to the next) are written out here;
+//     solvers; the same exprb43 about the exact Jacobian of every step, CVODE continued through the
+//     torque changes and ARKODE's explicit Runge-Kutta pairs (the step carried from one
+//     communication point to the next) are written out here;
 //   - twoLinkSweep: a 1000-case payload sweep of two_link_lqr.ssd with two workers.
 // The arm: the TwoLinkArm start values, or FLEXARM_TWO_LINK_PARAMETERS=FILE.ssv on top of them: an
 // ssv:ParameterSet for `flexarm run --parameters` (names plant.<TwoLinkArm variable>, SI values),
@@ -29,6 +30,7 @@
 #include "common/error.hpp"
 #include "model/two_link/arm.hpp"
 #include "model/two_link/manoeuvre.hpp"
+#include "model/two_link/phi_functions.hpp"
 #include "model/two_link/rigid_dynamics.hpp"
 #include "model/two_link/stepper.hpp"
 #include "tools/master/run.hpp"
@@ -250,6 +252,40 @@ class RestartedErk {
   long steps_ = 0;
 };
 
+// exprb43 as the product's stepper takes it, but about the exact Jacobian at every step (by central
+// differences) and its phi functions computed every step: what the frozen linearisation gives up.
+class ExactJacobianExprb43 {
+ public:
+  explicit ExactJacobianExprb43(const tl::TwoLinkArm& arm) : arm_(arm) {}
+  void advance(Eigen::VectorXd& x, const Eigen::Vector2d& u, double h) {
+    const Eigen::Index n = x.size();
+    Eigen::MatrixXd l(n, n);
+    Eigen::VectorXd up(n), down(n), y = x;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const double e = 1e-6 * std::max(std::abs(x(i)), 1e-3);
+      y(i) = x(i) + e;
+      arm_.derivative(y, u, up);
+      y(i) = x(i) - e;
+      arm_.derivative(y, u, down);
+      y(i) = x(i);
+      l.col(i) = (up - down) / (2.0 * e);
+    }
+    const tl::PhiFunctions phi = tl::phiFunctions(h * l);
+    Eigen::VectorXd f0(n), f2(n), f3(n);
+    arm_.derivative(x, u, f0);
+    const Eigen::VectorXd u2 = x + 0.5 * h * phi.ofHalf[1] * f0;
+    arm_.derivative(u2, u, f2);
+    const Eigen::VectorXd d2 = f2 - f0 - l * (u2 - x);
+    const Eigen::VectorXd base = x + h * phi.of[1] * f0, u3 = base + h * phi.of[1] * d2;
+    arm_.derivative(u3, u, f3);
+    const Eigen::VectorXd d3 = f3 - f0 - l * (u3 - x);
+    x = base + h * (16.0 * phi.of[3] - 48.0 * phi.of[4]) * d2 + h * (-2.0 * phi.of[3] + 12.0 * phi.of[4]) * d3;
+  }
+
+ private:
+  const tl::TwoLinkArm& arm_;
+};
+
 const Trace& reference(const tl::TwoLinkArm& arm) {
   static std::map<const tl::TwoLinkArm*, Trace> traces;
   auto it = traces.find(&arm);
@@ -293,6 +329,10 @@ void twoLinkIntegrator(benchmark::State& state, const char* which) {
                                                   arm, model::CvodeOptions{1e-8, 1e-10, 500000, 5});
       const Trace t = manoeuvre(arm, [&](Eigen::VectorXd& x, const Eigen::Vector2d& u, double h) { stepper->advance(x, u, h); });
       report(state, t, w == "exponential" ? 3.0 * static_cast<double>(t.theta.size() - 1) : 0.0, 0.0);
+    } else if (w == "exponentialExactJacobian") {
+      ExactJacobianExprb43 exact(arm);
+      const Trace t = manoeuvre(arm, [&](Eigen::VectorXd& x, const Eigen::Vector2d& u, double h) { exact.advance(x, u, h); });
+      report(state, t, (3.0 + 2.0 * static_cast<double>(arm.stateSize())) * static_cast<double>(t.theta.size() - 1), 0.0);
     } else if (w == "cvodeContinued") {
       ContinuedCvode cvode(arm, arm.equilibriumState(Eigen::Vector2d::Zero()));
       const Trace t = manoeuvre(arm, [&](Eigen::VectorXd& x, const Eigen::Vector2d& u, double h) { cvode.advance(x, u, h); });
@@ -308,6 +348,8 @@ void twoLinkIntegrator(benchmark::State& state, const char* which) {
   }
 }
 BENCHMARK_CAPTURE(twoLinkIntegrator, exponential, "exponential")->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK_CAPTURE(twoLinkIntegrator, exponentialExactJacobian, "exponentialExactJacobian")
+    ->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK_CAPTURE(twoLinkIntegrator, cvodeRestarted, "cvodeRestarted")->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK_CAPTURE(twoLinkIntegrator, cvodeContinued, "cvodeContinued")->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK_CAPTURE(twoLinkIntegrator, dormandPrince5, "dormandPrince5")->Unit(benchmark::kMillisecond)->Iterations(1);
