@@ -100,6 +100,7 @@ if(FLEXARM_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
+include(cmake/flexarm_version.cmake)
 include(cmake/flexarm_fmu.cmake)
 include(cmake/flexarm_prebuilt_core.cmake)
 if(FLEXARM_CROSS AND NOT FLEXARM_BINARIES_ONLY)

@@ -62,7 +62,8 @@ function(flexarm_add_fmu id)
   # md_gen's main() is the same for every FMU: compiled once, linked with each FMU's this_fmu.cpp.
   if(NOT TARGET flexarm_md_gen_main)
     add_library(flexarm_md_gen_main OBJECT ${fmu_dir}/md_gen_main.cpp)
-    target_link_libraries(flexarm_md_gen_main PUBLIC flexarm_fmu_documentation flexarm_md_xml PRIVATE flexarm_warnings)
+    target_link_libraries(flexarm_md_gen_main PUBLIC flexarm_fmu_documentation flexarm_md_xml flexarm_build_version
+                          PRIVATE flexarm_warnings)
   endif()
   add_executable(${id}_md_gen ${fmu_dir}/this_fmu.cpp)
   target_compile_definitions(${id}_md_gen PRIVATE FLEXARM_FMU_DEFINITION=${ARG_DEFINITION})

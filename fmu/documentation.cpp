@@ -21,8 +21,7 @@ std::string escapeHtml(const std::string& text) {
   return out;
 }
 
-std::string documentationPage(const FmuDefinition& definition) {
-  const md::ModelDescription& d = definition.description();
+std::string documentationPage(const FmuDefinition& definition, const md::ModelDescription& d) {
   const md::CoSimulationCapabilities& cs = *d.coSimulation;
   std::ostringstream html;
   html << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" << escapeHtml(d.modelName)

@@ -7,7 +7,8 @@
 
 namespace flexarm::fmu {
 
-std::string documentationPage(const FmuDefinition& definition);
+// `description` is the one written beside it (the definition's, with md_gen's generationTool).
+std::string documentationPage(const FmuDefinition& definition, const md::ModelDescription& description);
 std::string escapeHtml(const std::string& text);
 
 }  // namespace flexarm::fmu

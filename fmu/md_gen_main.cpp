@@ -7,6 +7,7 @@
 #include <iostream>
 #include <string>
 
+#include "common/build_version.hpp"
 #include "fmu/documentation.hpp"
 #include "fmu/fmu_definition.hpp"
 #include "modelDescription/rules.hpp"
@@ -35,13 +36,17 @@ int main(int argc, char** argv) {
     }
     if (out.empty()) throw std::runtime_error("usage: md_gen --out DIR [--schema FMI2_XSD_DIR]");
     const auto& definition = flexarm::fmu::thisFmu();
-    const auto findings = flexarm::md::checkRules(definition.description(), {.strictUniqueValueReferences = true});
+    // The files name the version and commit they were built from; the binary does not carry it,
+    // and the GUID does not hash it (modelDescription/guid.cpp), so both agree across commits.
+    flexarm::md::ModelDescription description = definition.description();
+    description.generationTool = std::string("flexarm ") + flexarm::buildVersion();
+    const auto findings = flexarm::md::checkRules(description, {.strictUniqueValueReferences = true});
     if (!flexarm::md::passes(findings)) {
       std::cerr << "md_gen: " << definition.modelIdentifier() << " breaks FMI 2.0 rules:\n"
                 << flexarm::md::formatFindings(findings);
       return 1;
     }
-    const std::string xml = flexarm::md::writeModelDescriptionXml(definition.description());
+    const std::string xml = flexarm::md::writeModelDescriptionXml(description);
     if (!schema.empty()) {
       if (std::filesystem::exists(schema / "fmi2ModelDescription.xsd")) {
         const auto errors = flexarm::md::validateAgainstSchema(xml, schema);
@@ -55,7 +60,7 @@ int main(int argc, char** argv) {
       }
     }
     writeFile(out / "modelDescription.xml", xml);
-    writeFile(out / "documentation" / "index.html", flexarm::fmu::documentationPage(definition));
+    writeFile(out / "documentation" / "index.html", flexarm::fmu::documentationPage(definition, description));
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "md_gen: " << e.what() << "\n";

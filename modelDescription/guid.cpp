@@ -168,7 +168,10 @@ void addUnknowns(CanonicalText& c, std::string_view list, const std::vector<Unkn
 
 std::string canonicalInterfaceText(const ModelDescription& d) {
   CanonicalText c;
-  c.text("flexarm-md-guid", "1");  // the version of this canonical form
+  // The version of this canonical form. 2: generationTool left out; it names the commit the FMU
+  // was built from (common/build_version.hpp), which is no part of the interface, and a GUID that
+  // changed with every commit would defeat the importers' caches keyed by GUID.
+  c.text("flexarm-md-guid", "2");
   c.text("fmiVersion", d.fmiVersion);
   c.text("modelName", d.modelName);
   c.text("description", d.description);
@@ -176,7 +179,6 @@ std::string canonicalInterfaceText(const ModelDescription& d) {
   c.text("version", d.version);
   c.text("copyright", d.copyright);
   c.text("license", d.license);
-  c.text("generationTool", d.generationTool);
   c.text("variableNamingConvention", toString(d.variableNamingConvention));
   c.optionalInteger("numberOfEventIndicators", d.numberOfEventIndicators);
   if (d.modelExchange)

@@ -11,7 +11,8 @@ namespace flexarm::md {
 
 // The canonical text that computeGuid hashes: every field of the description in a fixed order,
 // each value length-prefixed so that no two different descriptions give the same text, doubles with
-// 17 significant digits. Excludes guid and generationDateAndTime. Exposed for diagnostics.
+// 17 significant digits. Excludes guid, generationTool and generationDateAndTime (none is part of
+// the interface). Exposed for diagnostics.
 std::string canonicalInterfaceText(const ModelDescription& description);
 
 // "{xxxxxxxx-xxxx-xxxx-xxxx-xxxxxxxxxxxx}": the first 128 bits of SHA-1(canonicalInterfaceText) in

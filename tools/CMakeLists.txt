@@ -21,8 +21,7 @@ endif()
 
 # The master: `flexarm run`, `sweep`, `report`, `info` and `check` (tools/master/cli.hpp).
 add_executable(flexarm flexarm.cpp)
-target_compile_definitions(flexarm PRIVATE FLEXARM_VERSION="${PROJECT_VERSION}")
-target_link_libraries(flexarm PRIVATE flexarm_master flexarm_sweep flexarm_check flexarm_warnings)
+target_link_libraries(flexarm PRIVATE flexarm_master flexarm_sweep flexarm_check flexarm_build_version flexarm_warnings)
 if(FLEXARM_WITH_REPORT)
   target_link_libraries(flexarm PRIVATE flexarm_report)
   target_compile_definitions(flexarm PRIVATE FLEXARM_WITH_REPORT)

@@ -16,6 +16,7 @@
 #include <variant>
 #include <vector>
 
+#include "common/build_version.hpp"
 #include "common/error.hpp"
 #include "tools/check/check_fmu.hpp"
 #include "tools/importer/fmu_package.hpp"
@@ -30,10 +31,6 @@
 #include "tools/master/progress_bar.hpp"
 #include "tools/master/run.hpp"
 #include "tools/master/run_summary.hpp"
-
-#ifndef FLEXARM_VERSION
-#define FLEXARM_VERSION "unknown"
-#endif
 
 namespace {
 
@@ -144,7 +141,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (std::holds_alternative<VersionCommand>(command)) {
-      std::printf("flexarm %s\n", FLEXARM_VERSION);
+      std::printf("flexarm %s\n", flexarm::buildVersion());
       return 0;
     }
     if (const auto* run = std::get_if<RunCommand>(&command)) {

@@ -41,10 +41,11 @@ TEST(Guid, IsStableAcrossTwoIdenticalDescriptions) {
   EXPECT_EQ(computeGuid(richDescription()), computeGuid(richDescription()));
 }
 
-TEST(Guid, IgnoresTheGuidItselfAndTheGenerationDateAndTime) {
+TEST(Guid, IgnoresTheGuidItselfTheGenerationToolAndTheGenerationDateAndTime) {
   ModelDescription a = richDescription();
   ModelDescription b = richDescription();
   b.guid = "{something else}";
+  b.generationTool = "flexarm 9.9.9 (commit 0123456789ab, with uncommitted changes)";
   b.generationDateAndTime = "2031-12-31T23:59:59Z";
   EXPECT_EQ(computeGuid(a), computeGuid(b));
 }

@@ -441,7 +441,7 @@ const std::string& mainUsage() {
       "  help [COMMAND]             this text, or the help of a command\n"
       "options:\n"
       "  --help, -h                 this text\n"
-      "  --version                  the program's version\n"
+      "  --version                  the program's version and the commit it was built from\n"
       "Each command takes --help. Exit status 0 on success, 1 on error (one line on stderr),\n"
       "130 when a run is interrupted with Ctrl-C; 'check' exits with 1 when it finds an error.\n";
   return text;
