@@ -141,6 +141,8 @@ if(TARGET flexarm_scenario_packages)
 endif()
 add_custom_target(flexarm_product)
 add_dependencies(flexarm_product ${flexarm_product_targets})
+# cmake --install and cpack -G DEB: the product, laid out as in this build folder.
+include(cmake/flexarm_install.cmake)
 
 if(FLEXARM_BUILD_TESTS)
   enable_testing()

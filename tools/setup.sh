@@ -56,6 +56,8 @@ packages=(cmake make g++ binutils pkg-config libeigen3-dev libsundials-dev libxm
 [ "$mode" != sanitize ] && packages+=(python3 python3-matplotlib)
 # The sanitizer and fuzzing build needs clang and its runtime libraries (libFuzzer, ASan, UBSan).
 [ "$mode" = sanitize ] && packages+=(clang libclang-rt-14-dev)
+# The install tests (tests/install) trace the installed program's file accesses.
+[ "$mode" = test ] && packages+=(strace)
 # The cross builds (test mode): toolchains, the programs that run their binaries, dpkg-dev for
 # `apt-get source` (SUNDIALS, and libxml2 and libzip for the win64 master), the arm64 libraries the
 # ARM master links (Debian multiarch) and the mingw-w64 zlib the win64 master links.

@@ -40,6 +40,7 @@ endif()
 
 # ---- tools/importer ----
 flexarm_add_tools_test(temporary_folder_test SOURCES temporary_folder_test.cpp LIBS flexarm_importer)
+flexarm_add_tools_test(program_path_test SOURCES program_path_test.cpp LIBS flexarm_importer)
 flexarm_add_tools_test(archive_entry_name_test
   SOURCES archive_entry_name_test.cpp LIBS flexarm_importer)
 flexarm_add_tools_test(archive_test SOURCES archive_test.cpp zip_builder.cpp LIBS flexarm_importer)

@@ -37,7 +37,9 @@ SchemaSearch processSchemaSearch(const std::optional<fs::path>& option) {
   search.option = option;
   if (const char* value = std::getenv(kSchemaEnvironmentVariable); value != nullptr && *value != '\0')
     search.environment = value;
-  search.buildFolder = FLEXARM_CHECK_DEFAULT_SCHEMA_DIR;
+  // An installed program never looks into the folder its build was configured with (beside the
+  // source tree); it has its own prefix.
+  if (!importer::runningProgramData().installed) search.buildFolder = FLEXARM_CHECK_DEFAULT_SCHEMA_DIR;
   search.installedFolders = installedSchemaFolders(importer::runningProgramPath().value_or(fs::path()));
   return search;
 }

@@ -3,7 +3,8 @@
 // files it includes), in this order, the first folder that holds fmi2ModelDescription.xsd:
 //   1. --schema DIR                       (a folder without the file is an error: the user asked)
 //   2. the environment's FLEXARM_FMI2_SCHEMA_DIR (skipped, and said so, when it lacks the file)
-//   3. the build's folder                 (FLEXARM_FMI2_SCHEMA_DIR of the CMake configuration)
+//   3. the build's folder                 (FLEXARM_FMI2_SCHEMA_DIR of the CMake configuration; not
+//      for an installed program, tools/importer/program_path.hpp)
 //   4. installed copies: <prefix>/share/flexarm/fmi2-schema, where <prefix> is the folder above
 //      the one that holds the running program (an install of bin/flexarm), then
 //      /usr/local/share/flexarm/fmi2-schema and /usr/share/flexarm/fmi2-schema

@@ -26,4 +26,17 @@ std::optional<std::filesystem::path> runningProgramPath() {
 #endif
 }
 
+ProgramData programData(const std::filesystem::path& program) {
+  const std::filesystem::path prefix = program.parent_path().parent_path();
+  const std::filesystem::path installed = prefix / "share" / "flexarm";
+  std::error_code ignored;
+  if (std::filesystem::is_directory(installed, ignored)) return {installed.lexically_normal(), true};
+  return {prefix.lexically_normal(), false};
+}
+
+ProgramData runningProgramData() {
+  const std::optional<std::filesystem::path> self = runningProgramPath();
+  return programData(self ? *self : std::filesystem::current_path() / "flexarm");
+}
+
 }  // namespace flexarm::importer

@@ -20,5 +20,7 @@ add_library(flexarm_report STATIC
 target_include_directories(flexarm_report PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(flexarm_report PUBLIC flexarm_sweep flexarm_control flexarm_model PRIVATE flexarm_warnings)
 
-# The script sits beside the program, where `flexarm report` looks for it.
+# The script sits in tools/ of the data folder, where `flexarm report` looks for it: beside the
+# program in the build tree, and in <prefix>/share/flexarm/tools when installed (the install rules
+# in cmake/flexarm_install.cmake mirror this layout).
 configure_file(plot_report.py ${PROJECT_BINARY_DIR}/tools/plot_report.py COPYONLY)

@@ -28,11 +28,6 @@ struct ReportOptions {
   int jobs = 0;
 };
 
-fs::path programFolder() {
-  const std::optional<fs::path> self = importer::runningProgramPath();
-  return self ? self->parent_path() : fs::current_path();
-}
-
 ReportOptions parseOptions(const std::vector<std::string>& arguments) {
   ReportOptions options;
   for (std::size_t i = 0; i < arguments.size(); ++i) {
@@ -83,7 +78,7 @@ std::string systemLine(const std::string& command) { return command; }
 void drawFigures(const fs::path& out) {
   const char* python = std::getenv("FLEXARM_PYTHON");
   const char* script = std::getenv("FLEXARM_REPORT_SCRIPT");
-  const fs::path scriptPath = script ? fs::path(script) : programFolder() / "plot_report.py";
+  const fs::path scriptPath = script ? fs::path(script) : importer::runningProgramData().folder / "tools" / "plot_report.py";
   if (!fs::exists(scriptPath))
     throw Error(ErrorCode::Io, "report: the plotting script " + scriptPath.string() + " is missing (set FLEXARM_REPORT_SCRIPT)");
   const std::string command = shellQuoted(python ? python : kDefaultPython) + " " + shellQuoted(scriptPath.string()) +
@@ -100,9 +95,11 @@ const std::string& reportUsage() {
       "usage: flexarm report [--out DIR] [--quick] [--scenarios DIR] [-j N]\n"
       "  Runs the studies and scenarios that set the model beside the seeds' figures and writes\n"
       "  DIR/index.html with the figures as PNG and SVG (DIR/figures) and their data (DIR/data).\n"
-      "  --out DIR        the report's folder (default: report/ beside the build's scenarios)\n"
+      "  --out DIR        the report's folder (default: report/ beside the build's scenarios;\n"
+      "                   report/ in the current folder for an installed flexarm)\n"
       "  --quick          small grids and short records (a smoke test: about 10 s)\n"
-      "  --scenarios DIR  the built scenarios (default: the build's scenarios/)\n"
+      "  --scenarios DIR  the built scenarios (default: the build's scenarios/, or the installed\n"
+      "                   ones in <prefix>/share/flexarm/scenarios)\n"
       "  -j N             worker threads of the studies (default: every core)\n"
       "  The figures are drawn by plot_report.py with Debian's python3 and python3-matplotlib\n"
       "  (FLEXARM_PYTHON and FLEXARM_REPORT_SCRIPT override them).\n";
@@ -118,10 +115,14 @@ int runReportCommand(const std::vector<std::string>& arguments) {
   const ReportOptions options = parseOptions(arguments);
   const auto started = std::chrono::steady_clock::now();
   ReportContext context;
-  context.scenarios = options.scenarios.value_or(programFolder().parent_path() / "scenarios");
+  // The shipped scenarios and the plotting script come from the program's data folder (the build
+  // tree, or <prefix>/share/flexarm when installed: tools/importer/program_path.hpp); an installed
+  // program writes its report into the current folder, not into the read-only installed tree.
+  const importer::ProgramData data = importer::runningProgramData();
+  context.scenarios = options.scenarios.value_or(data.folder / "scenarios");
   if (!fs::exists(context.scenarios / "bang_bang_rig.ssd"))
     throw Error(ErrorCode::Io, "report: no scenarios in " + context.scenarios.string() + " (build them, or give --scenarios DIR)");
-  context.out = options.out.value_or(context.scenarios.parent_path() / "report");
+  context.out = options.out.value_or(data.installed ? fs::current_path() / "report" : context.scenarios.parent_path() / "report");
   context.quick = options.quick;
   context.jobs = options.jobs > 0 ? options.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   fs::create_directories(context.out / "data");
