@@ -13,7 +13,8 @@ set(fuzz_targets model_description ssd_reader fmu_state)
 set(fuzz_libs_model_description flexarm_md_xml)
 set(fuzz_libs_ssd_reader flexarm_ssp)
 set(fuzz_libs_fmu_state flexarm_fmu_core flexarm_plant_slave flexarm_bang_bang_slave flexarm_rig_adapter_slave
-    flexarm_lqr_slave flexarm_computed_torque_slave)
+    flexarm_lqr_slave flexarm_computed_torque_slave flexarm_two_link_plant_slave
+    flexarm_two_link_computed_torque_slave flexarm_two_link_lqr_slave)
 
 foreach(target ${fuzz_targets})
   if(FLEXARM_FUZZ)

@@ -2,9 +2,10 @@
 // behind fmi2DeSerializeFMUstate and fmi2SetFMUstate) of every project FMU, linked directly so
 // that libFuzzer's coverage reaches the slaves' restoreState.
 //
-// Input: byte 0 picks the FMU (b % 5) and whether the rest is a payload that the target frames
-// itself with the FMU's GUID and a valid checksum (b / 5 even: the fuzzer then explores the
-// restore code, not the checksum) or raw bytes handed to fmi2DeSerializeFMUstate as they are;
+// Input: byte 0 picks the FMU (b % kFmus, fmu_state_support.hpp) and whether the rest is a payload
+// that the target frames itself with the FMU's GUID and a valid checksum (b / kFmus even: the
+// fuzzer then explores the restore code, not the checksum) or raw bytes handed to
+// fmi2DeSerializeFMUstate as they are;
 // byte 1 picks the instance's state before the restore (instantiated, initialisation mode,
 // initialised, stepped, terminated); the rest is the state.
 //
@@ -39,7 +40,7 @@ struct Prepared {
 };
 
 Prepared& prepared(int fmu, int preparation) {
-  static Prepared cache[5][kPreparations];
+  static Prepared cache[kFmus][kPreparations];
   Prepared& p = cache[fmu][preparation];
   if (!p.instance) {
     p.instance = instantiate(definition(fmu));
@@ -58,8 +59,8 @@ Prepared& prepared(int fmu, int preparation) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size < 2) return 0;
-  const int fmu = data[0] % 5;
-  const bool frame = (data[0] / 5) % 2 == 0;
+  const int fmu = data[0] % kFmus;
+  const bool frame = (data[0] / kFmus) % 2 == 0;
   const int preparation = data[1] % kPreparations;
   Prepared& p = prepared(fmu, preparation);
   Instance& i = *p.instance;

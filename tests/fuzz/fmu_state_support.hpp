@@ -11,6 +11,9 @@
 #include "fmu/lqr/lqr_slave.hpp"
 #include "fmu/plant/plant_slave.hpp"
 #include "fmu/rig_adapter/rig_adapter_slave.hpp"
+#include "fmu/two_link_computed_torque/two_link_computed_torque_slave.hpp"
+#include "fmu/two_link_lqr/two_link_lqr_slave.hpp"
+#include "fmu/two_link_plant/two_link_plant_slave.hpp"
 #include "fuzz_target.hpp"
 
 namespace flexarm::fuzz::state {
@@ -18,7 +21,8 @@ namespace flexarm::fuzz::state {
 using fmu::FmuDefinition;
 using fmu::Instance;
 
-inline constexpr int kFmus = 5;
+// Every project FMU; an input's first byte b picks FMU b % kFmus.
+inline constexpr int kFmus = 8;
 inline constexpr int kPreparations = 5;
 inline const char* const kPreparationNames[kPreparations] = {"instantiated", "initialization_mode", "initialized",
                                                             "stepped", "terminated"};
@@ -29,7 +33,10 @@ inline const FmuDefinition& definition(int index) {
     case 1: return fmu::bangBangTorqueFmu();
     case 2: return fmu::rigAdapterFmu();
     case 3: return fmu::lqrControllerFmu();
-    default: return fmu::computedTorqueControllerFmu();
+    case 4: return fmu::computedTorqueControllerFmu();
+    case 5: return fmu::twoLinkArmFmu();
+    case 6: return fmu::twoLinkComputedTorqueFmu();
+    default: return fmu::twoLinkLqrFmu();
   }
 }
 

@@ -32,7 +32,7 @@ int main(int argc, char** argv) {
       const std::vector<std::uint8_t> bytes = serialized(*instance, state);
       const std::string stem = d.modelIdentifier() + "_" + kPreparationNames[p];
       write(stem, static_cast<std::uint8_t>(fmu), p, flexarm::fmu::unframeState(d.guid(), bytes.data(), bytes.size()));
-      if (p == 3) write(stem + "_raw", static_cast<std::uint8_t>(fmu + 5), p, bytes);
+      if (p == 3) write(stem + "_raw", static_cast<std::uint8_t>(fmu + kFmus), p, bytes);
     }
   }
   std::printf("seeds written to %s\n", folder.c_str());

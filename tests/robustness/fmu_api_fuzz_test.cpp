@@ -29,10 +29,20 @@ namespace flexarm::robustness {
 namespace {
 
 constexpr std::size_t kMaxInstances = 4;
-// Calls per seed and seeds per FMU: enough to reach every state of the state machine many times
-// (a few seconds per FMU in the normal build).
-constexpr std::size_t kCallsPerSeed = 6000;
+// The solver-step budget per call (the Integer parameter maxSolverSteps of the CVODE-based plants)
+// that the fuzzer keeps every instance within. A step of 1e6 s without a stop time is allowed, and
+// a CVODE-based FMU spends its whole budget on it before it discards the step: TwoLinkArm's
+// default of 500,000 internal steps takes 17 s (a cold start per step, 35 us each), 2000 take
+// 70 ms, and the step ends in the same fmi2Discard.
+constexpr fmi2Integer kSolverStepBudget = 2000;
+// Calls per FMU, shared by the seeds: 3 x 6000 reach every state of the state machine many times
+// (a few seconds per FMU in the normal build); FLEXARM_API_FUZZ_CALLS sets another number (the
+// soak: 10^7, tools/setup.sh --soak).
 constexpr std::uint64_t kSeeds[] = {1, 20240601, 0x9e3779b97f4a7c15ull};
+std::size_t callsPerSeed() {
+  const long perFmu = countFromEnvironment("FLEXARM_API_FUZZ_CALLS", 18000, 3000, 1000000000000L);
+  return (static_cast<std::size_t>(perFmu) + std::size(kSeeds) - 1) / std::size(kSeeds);
+}
 
 struct Tally {
   std::size_t calls = 0;
@@ -55,7 +65,10 @@ class ApiFuzzer {
   ApiFuzzer(const importer::FmuPackage& package, std::uint64_t seed)
       : package_(package), f_(package.binary()->functions()), d_(package.description()), rng_(seed) {
     categories_ = declaredCategories(d_);
-    for (const auto& v : d_.modelVariables) variablesByType_[space(v.type)].push_back(&v);
+    for (const auto& v : d_.modelVariables) {
+      variablesByType_[space(v.type)].push_back(&v);
+      if (v.name == "maxSolverSteps" && v.type == md::VariableType::Integer) solverSteps_ = &v;
+    }
     std::memset(garbage_, 0x5a, sizeof garbage_);
   }
   ~ApiFuzzer() { freeAll(); }
@@ -159,7 +172,22 @@ class ApiFuzzer {
     return specialDouble();
   }
 
+  // The budget of the solver's steps (kSolverStepBudget) for a fresh or reset instance.
+  void limitSolverSteps(fmi2Component c) {
+    if (solverSteps_ == nullptr) return;
+    const fmi2ValueReference vr = solverSteps_->valueReference;
+    if (f_.setInteger(c, &vr, 1, &kSolverStepBudget) != fmi2OK) tally_.problem("maxSolverSteps refused its budget");
+  }
+
   fmi2Integer integerValue(const md::ScalarVariable* v) {
+    const fmi2Integer value = anyIntegerValue(v);
+    // A legal budget above kSolverStepBudget would make a long step take minutes.
+    if (v != nullptr && v == solverSteps_ && value > kSolverStepBudget && v->integerMax && value <= *v->integerMax)
+      return kSolverStepBudget;
+    return value;
+  }
+
+  fmi2Integer anyIntegerValue(const md::ScalarVariable* v) {
     const unsigned kind = static_cast<unsigned>(below(10));
     if (v != nullptr) {
       if (kind < 4 && v->start) return static_cast<fmi2Integer>(std::strtol(v->start->c_str(), nullptr, 10));
@@ -382,7 +410,10 @@ class ApiFuzzer {
         const Target t = target();
         const std::size_t before = messagesOf(t);
         const fmi2Status s = f_.reset(t.c);
-        if (s == fmi2OK && t.slot != nullptr) t.slot->time = 0.0;
+        if (s == fmi2OK && t.slot != nullptr) {
+          t.slot->time = 0.0;
+          limitSolverSteps(t.c);
+        }
         check("fmi2Reset", s, t, before);
         break;
       }
@@ -496,6 +527,7 @@ class ApiFuzzer {
     // Logging is back on everywhere: status messages are expected again (if there is a logger).
     slot->hasLogger = callbacks.logger != nullptr;
     slot->statusLoggingOn = slot->hasLogger;
+    limitSolverSteps(c);
     slots_.push_back(std::move(slot));
     if (slots_.size() > kMaxInstances) {
       Slot* oldest = slots_.front().get();
@@ -857,6 +889,7 @@ class ApiFuzzer {
   std::set<std::string> categories_;
   std::vector<const md::ScalarVariable*> variablesByType_[4];
   std::vector<std::unique_ptr<Slot>> slots_;
+  const md::ScalarVariable* solverSteps_ = nullptr;  // maxSolverSteps, where the FMU has one
   std::vector<fmi2FMUstate> staleStates_;
   std::vector<std::vector<char>> serialized_;
   CheckingLog logTotals_;
@@ -874,9 +907,10 @@ TEST_P(FmuApiFuzzTest, RandomCallSequencesAlwaysReturnAStatusAndLeaveAFreshInsta
   const std::vector<double> clean = runReferenceCase(package, "clean");
   ASSERT_FALSE(clean.empty());
   Tally sum;
+  const std::size_t calls = callsPerSeed();
   for (std::uint64_t seed : kSeeds) {
     ApiFuzzer fuzzer(package, seed);
-    fuzzer.run(kCallsPerSeed);
+    fuzzer.run(calls);
     const Tally& t = fuzzer.tally();
     SCOPED_TRACE("seed " + std::to_string(seed));
     EXPECT_EQ(t.invalidStatuses, 0u) << t.firstProblem;
@@ -908,7 +942,8 @@ TEST_P(FmuApiFuzzTest, RandomCallSequencesAlwaysReturnAStatusAndLeaveAFreshInsta
     sum.calls += t.calls;
   }
   EXPECT_EQ(foreignEnvironmentMessages(), 0u);
-  EXPECT_GE(sum.calls, kCallsPerSeed * std::size(kSeeds));
+  EXPECT_GE(sum.calls, calls * std::size(kSeeds));
+  std::printf("%s: %zu calls in all\n", GetParam().c_str(), sum.calls);
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryProjectFmu, FmuApiFuzzTest, ::testing::ValuesIn(projectFmuIds()),

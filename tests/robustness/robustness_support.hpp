@@ -4,9 +4,11 @@
 // after a stress sequence with a clean run, bit for bit) and the process's resident memory.
 #include <gtest/gtest.h>
 
+#include <cerrno>
 #include <cstdarg>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -20,12 +22,28 @@
 
 namespace flexarm::robustness {
 
-// TwoLinkArm is not among them: its initialisation (the link modes with their tip loads) makes the
-// 10,000 life cycles of the memory test take 75 s on 2 cores, more than the rest together.
+// Every FMU of the project (fmu/). TwoLinkArm's steps are the dearest (a cold CVODE start per
+// step, model/two_link/cvode_stepper.cpp), so the memory test gives it fewer cycles and a measure
+// exact enough for them (instance_cycles_memory_test.cpp).
 inline const std::vector<std::string>& projectFmuIds() {
-  static const std::vector<std::string> ids{"FlexibleArm", "BangBangTorque", "RigAdapter", "LqrController",
+  static const std::vector<std::string> ids{"FlexibleArm", "TwoLinkArm", "BangBangTorque", "RigAdapter", "LqrController",
                                             "ComputedTorqueController", "TwoLinkComputedTorque", "TwoLinkLqr"};
   return ids;
+}
+
+// A count of a robustness test: the environment's `variable` when set (the soak, tools/setup.sh
+// --soak, runs the tests longer this way), otherwise `fallback`. A value that is not a whole number
+// from `least` to `most` throws, naming the variable and the range.
+inline long countFromEnvironment(const char* variable, long fallback, long least, long most) {
+  const char* text = std::getenv(variable);
+  if (text == nullptr || *text == '\0') return fallback;
+  char* end = nullptr;
+  errno = 0;
+  const long value = std::strtol(text, &end, 10);
+  if (*end != '\0' || errno != 0 || value < least || value > most)
+    throw std::invalid_argument(std::string(variable) + "='" + text + "': a whole number from " + std::to_string(least) +
+                                " to " + std::to_string(most) + " is allowed");
+  return value;
 }
 
 // For INSTANTIATE_TEST_SUITE_P over projectFmuIds(): the test is named after the FMU.
