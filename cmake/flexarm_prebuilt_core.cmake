@@ -1,5 +1,6 @@
-# FLEXARM_PREBUILT_CORE_DIR: take the numerical core (flexarm_model, flexarm_control) from an
-# ordinary build instead of compiling it here.
+# FLEXARM_PREBUILT_CORE_DIR: take the numerical core (flexarm_model, flexarm_control and the
+# two-link arm's flexarm_two_link, flexarm_two_link_control) from an ordinary build instead of
+# compiling it here.
 #
 # Why: CI's sanitizer stage (tools/setup.sh --sanitize --core-from build) instruments the code that
 # meets outside data (every FMI entry point, the instances and slaves, FMU-state deserialisation,
@@ -39,5 +40,5 @@ if(FLEXARM_PREBUILT_CORE_DIR)
     message(FATAL_ERROR "FLEXARM_PREBUILT_CORE_DIR=${FLEXARM_PREBUILT_CORE_DIR} was built from '${core_source}', "
                         "not from this source tree (${PROJECT_SOURCE_DIR})")
   endif()
-  message(STATUS "flexarm: numerical core (flexarm_model, flexarm_control) taken uninstrumented from ${FLEXARM_PREBUILT_CORE_DIR}")
+  message(STATUS "flexarm: numerical core (model/, controllers/) taken uninstrumented from ${FLEXARM_PREBUILT_CORE_DIR}")
 endif()

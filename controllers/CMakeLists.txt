@@ -1,13 +1,14 @@
 # controllers/: control laws on top of model/ (Eigen only, no FMI).
 # The two-link arm's controllers (seed 002 on its own system), on top of flexarm_control's Riccati
 # solvers and the two-link model (built or imported).
+if(FLEXARM_PREBUILT_CORE_DIR)  # linked from an ordinary build (cmake/flexarm_prebuilt_core.cmake)
+  flexarm_import_core_library(flexarm_control controllers LINKS Eigen3::Eigen flexarm_model)
+  flexarm_import_core_library(flexarm_two_link_control controllers LINKS flexarm_control flexarm_two_link)
+  return()
+endif()
 add_library(flexarm_two_link_control STATIC two_link_subsystem.cpp two_link_lqr.cpp two_link_computed_torque.cpp)
 target_include_directories(flexarm_two_link_control PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(flexarm_two_link_control PUBLIC flexarm_control flexarm_two_link PRIVATE flexarm_warnings)
-if(FLEXARM_PREBUILT_CORE_DIR)  # linked from an ordinary build (cmake/flexarm_prebuilt_core.cmake)
-  flexarm_import_core_library(flexarm_control controllers LINKS Eigen3::Eigen flexarm_model)
-  return()
-endif()
 add_library(flexarm_control STATIC
   riccati.cpp
   reduced_model.cpp

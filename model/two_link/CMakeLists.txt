@@ -1,6 +1,10 @@
 # model/two_link/: the two-flexible-link arm of seed 002 (Morris & Madani 1995) in the vertical
 # plane. Physics only (Eigen, SUNDIALS CVODE); knows nothing of FMI. Links flexarm_model for the
 # SUNDIALS RAII handles and CvodeOptions.
+if(FLEXARM_PREBUILT_CORE_DIR)  # linked from an ordinary build (cmake/flexarm_prebuilt_core.cmake)
+  flexarm_import_core_library(flexarm_two_link model/two_link LINKS flexarm_model Eigen3::Eigen SUNDIALS::cvode_static)
+  return()
+endif()
 add_library(flexarm_two_link STATIC
   parameters.cpp
   gauss_legendre.cpp
