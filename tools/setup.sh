@@ -16,14 +16,23 @@
 #               --core-from DIR: link the numerical core (model/, controllers/) uninstrumented
 #               from the ordinary build in DIR (brought up to date first) instead of compiling
 #               it again under the sanitizers; everything else is instrumented (CI: 5 min less).
+#   --soak      the soak before a release (tools/soak.sh, docs/robustness.md; not in CI): builds
+#               build/ and build-sanitize/ (as CI's sanitizer stage; --instrument-core: the core
+#               too), then the API fuzzing at --api-calls per FMU (10^7) and every libFuzzer
+#               target for --fuzz-seconds (3600) under ASan and UBSan, the memory test at --cycles
+#               (10^5), the threads tests with --thread-systems (8) for --thread-seconds (10),
+#               valgrind over every scenario (to --valgrind-stop S, default their stop time);
+#               --stages LIST picks some of them.
 # Options: --build-dir DIR (default: build/ or build-sanitize/ in the source tree), --jobs N,
-#          --fuzz-seconds S, --scope all|parsers, --core-from DIR.
+#          --fuzz-seconds S, --scope all|parsers, --core-from DIR, and --soak's above.
 set -euo pipefail
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build="${FLEXARM_BUILD_DIR:-}"
-fuzz_seconds=30
+fuzz_seconds=
 scope=all
+soak_options=()
+instrument_core=0
 core_from=
 mode=run
 jobs=$(nproc 2>/dev/null || echo 2)
@@ -31,20 +40,29 @@ while [ $# -gt 0 ]; do
   case "$1" in
     --test) mode=test ;;
     --sanitize) mode=sanitize ;;
+    --soak) mode=soak ;;
+    --instrument-core) instrument_core=1 ;;
     --fuzz-seconds) fuzz_seconds="$2"; shift ;;
+    --api-calls|--cycles|--thread-systems|--thread-seconds|--valgrind-stop|--stages)
+      [ $# -ge 2 ] || { echo "setup.sh: $1 needs a value" >&2; exit 2; }
+      soak_options+=("$1" "$2"); shift ;;
     --scope) scope="$2"; shift
       case "$scope" in all|parsers) ;; *) echo "setup.sh: --scope is all or parsers, not '$scope'" >&2; exit 2 ;; esac ;;
     --core-from) core_from=$(cd "$2" 2>/dev/null && pwd) ||
                    { echo "setup.sh: --core-from needs an existing build folder, not '$2'" >&2; exit 2; }; shift ;;
     --build-dir) build="$2"; shift ;;
     --jobs) jobs="$2"; shift ;;
-    -h|--help) sed -n '2,17p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,25p' "$0"; exit 0 ;;
     *) echo "setup.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
   shift
 done
 if [ -n "$core_from" ] && [ "$mode" != sanitize ]; then
   echo "setup.sh: --core-from goes with --sanitize (it names the ordinary build whose core the sanitizer build links)" >&2
+  exit 2
+fi
+if { [ ${#soak_options[@]} -gt 0 ] || [ "$instrument_core" = 1 ]; } && [ "$mode" != soak ]; then
+  echo "setup.sh: ${soak_options[0]:---instrument-core} goes with --soak" >&2
   exit 2
 fi
 
@@ -55,7 +73,7 @@ packages=(cmake make g++ binutils pkg-config libeigen3-dev libsundials-dev libxm
 # matplotlib for Debian's /usr/bin/python3: `flexarm report` draws its figures with it.
 [ "$mode" != sanitize ] && packages+=(python3 python3-matplotlib)
 # The sanitizer and fuzzing build needs clang and its runtime libraries (libFuzzer, ASan, UBSan).
-[ "$mode" = sanitize ] && packages+=(clang libclang-rt-14-dev)
+[ "$mode" = sanitize ] || [ "$mode" = soak ] && packages+=(clang libclang-rt-14-dev)
 # The install tests (tests/install) trace the installed program's file accesses.
 [ "$mode" = test ] && packages+=(strace)
 # The cross builds (test mode): toolchains, the programs that run their binaries, dpkg-dev for
@@ -99,17 +117,50 @@ if [ ${#missing[@]} -gt 0 ]; then
   fi
 fi
 
+# Coverage-instrumented ASan+UBSan build (clang) in $1 of the robustness and fuzz tests; the
+# numerical core comes from $2 when given (--core-from), instrumented otherwise.
+core_targets="flexarm_model flexarm_control flexarm_two_link flexarm_two_link_control"
+configure_sanitizer_build() {
+  CC=clang CXX=clang++ cmake -S "$root" -B "$1" -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -DNDEBUG" \
+    "-DCMAKE_C_FLAGS_RELEASE=-O1 -DNDEBUG" -DFLEXARM_SANITIZE=ON -DFLEXARM_FUZZ=ON "-DFLEXARM_PREBUILT_CORE_DIR=$2" \
+    -DFLEXARM_BUILD_BENCHMARKS=OFF "-DFLEXARM_TEST_FOLDERS=robustness;fuzz" >/dev/null
+}
+# One configuration of the ordinary build for every mode, warnings as errors: the test command
+# builds the suite on top of what the first command built and recompiles none of it.
+# Release at -O2: optimised like a shipped FMU, without the debug information that doubles the
+# compile time of the Eigen-heavy sources.
+configure_build() {
+  cmake -S "$root" -B "$1" -DFLEXARM_WERROR=ON -DFLEXARM_BUILD_TESTS=ON -DFLEXARM_BUILD_BENCHMARKS=ON \
+    -DFLEXARM_WITH_MPI=ON -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-O2 -DNDEBUG" "-DCMAKE_C_FLAGS_RELEASE=-O2 -DNDEBUG" >/dev/null
+}
+
+if [ "$mode" = soak ]; then
+  # Both trees: the sanitizer one as CI's (everything that meets outside data instrumented, the
+  # numerical core linked from build/), or with --instrument-core the core too (far slower: the
+  # two-link plant's and the LQR designs' Eigen code at -O1 under ASan, docs/robustness.md). Then
+  # the stages (tools/soak.sh prints a line for each).
+  build="${build:-$root/build}"
+  configure_build "$build"
+  cmake --build "$build" -j "$jobs" --target flexarm_product instance_cycles_memory_test concurrent_systems_test $core_targets
+  sanitize_core=$build
+  [ "$instrument_core" = 1 ] && sanitize_core=
+  configure_sanitizer_build "$root/build-sanitize" "$sanitize_core"
+  fuzz_programs=$(cmake --build "$root/build-sanitize" --target help | sed -n 's/^\.\.\. \(fuzz_[a-z_]*\)$/\1/p')
+  cmake --build "$root/build-sanitize" -j "$jobs" --target fmu_api_fuzz_test $fuzz_programs
+  exec "$root/tools/soak.sh" --build "$build" --sanitize-build "$root/build-sanitize" --jobs "$jobs" \
+    ${fuzz_seconds:+--fuzz-seconds "$fuzz_seconds"} "${soak_options[@]}"
+fi
+
+fuzz_seconds=${fuzz_seconds:-30}
 if [ "$mode" = sanitize ]; then
   build="${build:-$root/build-sanitize}"
-  # Coverage-instrumented ASan+UBSan build (clang) of what the chosen scope needs, not the whole
-  # suite (the ordinary build runs that): --scope all is the FMI API fuzzing of every packaged FMU
-  # and the three libFuzzer targets; --scope parsers only the description and .ssd parsers'
-  # targets, which do not need the Eigen-heavy model and controllers (CI's 2-core budget).
+  # What the chosen scope needs, not the whole suite (the ordinary build runs that): --scope all
+  # is the FMI API fuzzing of every packaged FMU and the three libFuzzer targets; --scope parsers
+  # only the description and .ssd parsers' targets, which do not need the Eigen-heavy model and
+  # controllers (CI's 2-core budget).
   # The prebuilt core must match the sources: its own build brings it up to date (a no-op when it is).
-  [ -n "$core_from" ] && cmake --build "$core_from" -j "$jobs" --target flexarm_model flexarm_control >/dev/null
-  CC=clang CXX=clang++ cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -DNDEBUG" \
-    "-DCMAKE_C_FLAGS_RELEASE=-O1 -DNDEBUG" -DFLEXARM_SANITIZE=ON -DFLEXARM_FUZZ=ON "-DFLEXARM_PREBUILT_CORE_DIR=$core_from" \
-    -DFLEXARM_BUILD_BENCHMARKS=OFF "-DFLEXARM_TEST_FOLDERS=robustness;fuzz" >/dev/null
+  [ -n "$core_from" ] && cmake --build "$core_from" -j "$jobs" --target $core_targets >/dev/null
+  configure_sanitizer_build "$build" "$core_from"
   export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
   if [ "$scope" = all ]; then
     cmake --build "$build" -j "$jobs" --target fmu_api_fuzz_test fuzz_model_description fuzz_ssd_reader fuzz_fmu_state
@@ -125,14 +176,9 @@ if [ "$mode" = sanitize ]; then
 fi
 
 build="${build:-$root/build}"
-# One configuration for both commands, warnings as errors in both: the test command builds the
-# suite on top of what the first command built and recompiles none of it. The first command
-# builds only what it runs (flexarm_product: the FMUs, the programs, the cross-check sets); the
-# benchmarks are built on request (cmake --build build --target benchmarks).
-# Release at -O2: optimised like a shipped FMU, without the debug information that doubles the
-# compile time of the Eigen-heavy sources.
-cmake -S "$root" -B "$build" -DFLEXARM_WERROR=ON -DFLEXARM_BUILD_TESTS=ON -DFLEXARM_BUILD_BENCHMARKS=ON \
-  -DFLEXARM_WITH_MPI=ON -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-O2 -DNDEBUG" "-DCMAKE_C_FLAGS_RELEASE=-O2 -DNDEBUG" >/dev/null
+# The first command builds only what it runs (flexarm_product: the FMUs, the programs, the
+# cross-check sets); the benchmarks are built on request (cmake --build build --target benchmarks).
+configure_build "$build"
 
 if [ "$mode" = test ]; then
   # The cross builds and their tests come with the suite (the first command leaves the setting as
