@@ -24,7 +24,10 @@ add_library(flexarm_master STATIC
   zip_writer.cpp
   package_annotations.cpp
   pack.cpp
-  cli.cpp)
+  cli.cpp
+  cli_arguments.cpp
+  cli_run_sweep.cpp
+  cli_usage.cpp)
 target_include_directories(flexarm_master PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(flexarm_master
   PUBLIC flexarm_importer flexarm_ssp flexarm_metrics
