@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "common/error.hpp"
 
@@ -80,6 +81,23 @@ void LqgController::restore(const State& state) {
                                       " entries, the design model " + std::to_string(model_.stateSize()));
   state_ = state;
   estimateValid_ = false;
+}
+
+model::ArmParameters lqrStartDesignArm() {
+  model::ArmParameters p;
+  p.payloadMass = 0.02;
+  p.hubInertia = 5.8598e-4;
+  p.elementCount = 8;
+  p.damping = model::DampingModel::Modal;
+  p.modalDampingRatio = 0.01;
+  return p;
+}
+
+LqgController designLqgController(const model::FlexibleArm& designArm, const LqgSettings& settings) {
+  ReducedArmModel reduced = reduceArm(designArm, settings.flexibleModes);
+  LqrDesign lqr = designLqr(reduced, settings.weights, settings.samplePeriod, settings.oneSampleDelay);
+  ObserverDesign observer = designObserver(reduced, lqr.plant, settings.noise);
+  return LqgController(std::move(reduced), std::move(lqr), std::move(observer), settings.torqueLimit);
 }
 
 }  // namespace flexarm::control

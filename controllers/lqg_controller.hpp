@@ -60,4 +60,23 @@ class LqgController {
   mutable bool estimateValid_ = false;
 };
 
+// The design every user of this controller makes (the LqrController FMU, the cross-check sets,
+// the report), in one place: the design arm reduced to its rigid-body mode and flexibleModes
+// flexible ones, the sampled LQR (seed 002 eq 89 at samplePeriod), the Kalman observer. The
+// defaults are the LqrController FMU's start values (its cross-check set holds them equal).
+struct LqgSettings {
+  int flexibleModes = 2;
+  LqrWeights weights{4000.0, 2e5, 50.0, 20.0, 100.0};
+  double samplePeriod = 1e-3;
+  bool oneSampleDelay = false;
+  NoiseLevels noise{};
+  double torqueLimit = 0.3;
+};
+
+// The LqrController FMU's design arm at its start values: the rig's beam with a 20 g payload and
+// the rig's hub on 8 elements, 1 % modal damping.
+model::ArmParameters lqrStartDesignArm();
+
+LqgController designLqgController(const model::FlexibleArm& designArm, const LqgSettings& settings = {});
+
 }  // namespace flexarm::control

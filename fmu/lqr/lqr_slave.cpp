@@ -161,14 +161,16 @@ control::LqgController& LqrSlave::controller() {
     p.modalDampingRatio = vars_.designDampingRatio;
   }
   const model::FlexibleArm arm(p);
-  control::ReducedArmModel reduced = control::reduceArm(arm, vars_.flexibleModes);
-  control::LqrWeights w{vars_.hubAngleWeight, vars_.tipDeflectionWeight, vars_.hubVelocityWeight,
-                        vars_.tipVelocityWeight, vars_.torqueWeight};
-  control::LqrDesign lqr = control::designLqr(reduced, w, vars_.samplePeriod, vars_.oneSampleDelay);
-  control::NoiseLevels noise{vars_.torqueDisturbanceNoise, vars_.hubAngleNoise, vars_.hubVelocityNoise,
-                             vars_.tipAccelerationNoise};
-  control::ObserverDesign observer = control::designObserver(reduced, lqr.plant, noise);
-  control::LqgController designed(std::move(reduced), std::move(lqr), std::move(observer), vars_.torqueLimit);
+  control::LqgSettings settings;
+  settings.flexibleModes = vars_.flexibleModes;
+  settings.weights = {vars_.hubAngleWeight, vars_.tipDeflectionWeight, vars_.hubVelocityWeight,
+                      vars_.tipVelocityWeight, vars_.torqueWeight};
+  settings.samplePeriod = vars_.samplePeriod;
+  settings.oneSampleDelay = vars_.oneSampleDelay;
+  settings.noise = {vars_.torqueDisturbanceNoise, vars_.hubAngleNoise, vars_.hubVelocityNoise,
+                    vars_.tipAccelerationNoise};
+  settings.torqueLimit = vars_.torqueLimit;
+  control::LqgController designed = control::designLqgController(arm, settings);
   spectralRadius_ = control::analyseClosedLoop(arm, designed).spectralRadius;
   controller_.emplace(std::move(designed));
   designedFrom_ = key;

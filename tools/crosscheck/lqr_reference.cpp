@@ -25,19 +25,8 @@ struct Design {
 };
 
 Design designAtStartValues() {
-  model::ArmParameters p;
-  p.payloadMass = 0.02;
-  p.hubInertia = 5.8598e-4;
-  p.elementCount = 8;
-  p.damping = model::DampingModel::Modal;
-  p.modalDampingRatio = 0.01;
-  const model::FlexibleArm arm(p);
-  control::ReducedArmModel reduced = control::reduceArm(arm, 2);
-  const control::LqrWeights weights{4000.0, 2e5, 50.0, 20.0, 100.0};
-  control::LqrDesign lqr = control::designLqr(reduced, weights, kSamplePeriod, false);
-  const control::NoiseLevels noise{0.01, 2.2e-4, 5e-3, 0.1};
-  control::ObserverDesign observer = control::designObserver(reduced, lqr.plant, noise);
-  return {p, control::LqgController(std::move(reduced), std::move(lqr), std::move(observer), 0.3)};
+  const model::ArmParameters p = control::lqrStartDesignArm();
+  return {p, control::designLqgController(model::FlexibleArm(p))};
 }
 
 }  // namespace

@@ -10,18 +10,7 @@
 namespace flexarm::report {
 
 double lqrSpectralRadius(const model::ArmParameters& plant) {
-  model::ArmParameters design;
-  design.payloadMass = 0.02;
-  design.hubInertia = 5.8598e-4;
-  design.elementCount = 8;
-  design.damping = model::DampingModel::Modal;
-  design.modalDampingRatio = 0.01;
-  control::ReducedArmModel reduced = control::reduceArm(model::FlexibleArm(design), 2);
-  const control::LqrWeights weights{4000.0, 2e5, 50.0, 20.0, 100.0};
-  control::LqrDesign lqr = control::designLqr(reduced, weights, 1e-3, false);
-  const control::NoiseLevels noise{0.01, 2.2e-4, 5e-3, 0.1};
-  control::ObserverDesign observer = control::designObserver(reduced, lqr.plant, noise);
-  const control::LqgController controller(std::move(reduced), std::move(lqr), std::move(observer), 0.3);
+  const control::LqgController controller = control::designLqgController(model::FlexibleArm(control::lqrStartDesignArm()));
   return control::analyseClosedLoop(model::FlexibleArm(plant), controller).spectralRadius;
 }
 
