@@ -6,6 +6,7 @@
 #   flexarm_md_xml   writer, parser and XSD validation with libxml2, for md_gen and the master
 add_library(flexarm_md_core STATIC
   model_description.cpp
+  fmi3_export.cpp
   causality_table.cpp
   initial_unknowns.cpp
   lexical.cpp
@@ -22,6 +23,8 @@ if(NOT flexarm_with_tools)  # a cross build of the FMU binaries alone (cmake/fle
 endif()
 add_library(flexarm_md_xml STATIC
   xml_support.cpp
+  xml_text_writer.cpp
+  fmi3_writer.cpp
   writer.cpp
   parser.cpp
   xsd_check.cpp)

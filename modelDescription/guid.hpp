@@ -4,6 +4,7 @@
 // unpacked FMUs by GUID, so it must change whenever the interface changes and never otherwise:
 // SHA-1 of a canonical text of every field, never std::hash and never a timestamp.
 #include <string>
+#include <string_view>
 
 #include "modelDescription/model_description.hpp"
 
@@ -17,5 +18,9 @@ std::string canonicalInterfaceText(const ModelDescription& description);
 // "{xxxxxxxx-xxxx-xxxx-xxxx-xxxxxxxxxxxx}": the first 128 bits of SHA-1(canonicalInterfaceText) in
 // lower-case hex, in the 8-4-4-4-12 grouping that tools expect of a GUID.
 std::string computeGuid(const ModelDescription& description);
+
+// The same 8-4-4-4-12 form of SHA-1(canonicalText), for other canonical texts (the FMI 3.0
+// instantiationToken, fmi3_export.hpp).
+std::string guidOfText(std::string_view canonicalText);
 
 }  // namespace flexarm::md

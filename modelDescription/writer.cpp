@@ -1,7 +1,5 @@
 #include "modelDescription/writer.hpp"
 
-#include <libxml/xmlwriter.h>
-
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -10,127 +8,13 @@
 #include "common/error.hpp"
 #include "modelDescription/lexical.hpp"
 #include "modelDescription/xml_support.hpp"
+#include "modelDescription/xml_text_writer.hpp"
 
 namespace flexarm::md {
 
 namespace {
 
-// XML 1.0 section 2.2, production Char: #x9 | #xA | #xD | [#x20-#xD7FF] | [#xE000-#xFFFD] |
-// [#x10000-#x10FFFF].
-bool isXmlChar(std::uint32_t c) {
-  return c == 0x9 || c == 0xA || c == 0xD || (c >= 0x20 && c <= 0xD7FF) || (c >= 0xE000 && c <= 0xFFFD) ||
-         (c >= 0x10000 && c <= 0x10FFFF);
-}
-
-// True when text is well-formed UTF-8 (no overlong forms, no surrogates) of XML characters only.
-bool isXmlText(std::string_view text) {
-  std::size_t i = 0;
-  while (i < text.size()) {
-    const auto lead = static_cast<unsigned char>(text[i]);
-    std::size_t length = 0;
-    std::uint32_t c = 0;
-    if (lead < 0x80) {
-      length = 1;
-      c = lead;
-    } else if ((lead & 0xE0) == 0xC0) {
-      length = 2;
-      c = lead & 0x1Fu;
-    } else if ((lead & 0xF0) == 0xE0) {
-      length = 3;
-      c = lead & 0x0Fu;
-    } else if ((lead & 0xF8) == 0xF0) {
-      length = 4;
-      c = lead & 0x07u;
-    } else {
-      return false;
-    }
-    if (i + length > text.size()) return false;
-    for (std::size_t k = 1; k < length; ++k) {
-      const auto next = static_cast<unsigned char>(text[i + k]);
-      if ((next & 0xC0) != 0x80) return false;
-      c = (c << 6) | (next & 0x3Fu);
-    }
-    constexpr std::uint32_t kSmallest[] = {0, 0, 0x80, 0x800, 0x10000};
-    if (c < kSmallest[length] || (c >= 0xD800 && c <= 0xDFFF) || !isXmlChar(c)) return false;
-    i += length;
-  }
-  return true;
-}
-
-struct WriterDeleter {
-  void operator()(xmlTextWriter* w) const { xmlFreeTextWriter(w); }
-};
-struct BufferDeleter {
-  void operator()(xmlBuffer* b) const { xmlBufferFree(b); }
-};
-
-const xmlChar* xmlText(const char* text) { return reinterpret_cast<const xmlChar*>(text); }
-
-// A thin wrapper that turns every failed libxml2 call into an exception and checks every string.
-class Writer {
- public:
-  Writer() : buffer_(xmlBufferCreate()) {
-    if (!buffer_) throw Error(ErrorCode::Io, "libxml2 could not allocate an output buffer");
-    writer_.reset(xmlNewTextWriterMemory(buffer_.get(), 0));
-    if (!writer_) throw Error(ErrorCode::Io, "libxml2 could not create an xmlTextWriter");
-    check(xmlTextWriterSetIndent(writer_.get(), 1), "xmlTextWriterSetIndent");
-    check(xmlTextWriterSetIndentString(writer_.get(), xmlText("  ")), "xmlTextWriterSetIndentString");
-    check(xmlTextWriterStartDocument(writer_.get(), "1.0", "UTF-8", nullptr), "xmlTextWriterStartDocument");
-  }
-
-  void start(const char* element) {
-    element_ = element;
-    check(xmlTextWriterStartElement(writer_.get(), xmlText(element)), element);
-  }
-  void end() { check(xmlTextWriterEndElement(writer_.get()), "xmlTextWriterEndElement"); }
-
-  void text(const char* name, std::string_view value) {
-    if (!isXmlText(value))
-      throw Error(ErrorCode::InvalidArgument, "attribute " + std::string(name) + " of <" + element_ + "> (" + where_ +
-                                                  ") is not valid UTF-8 or holds a character XML 1.0 cannot represent");
-    const std::string copy(value);  // NUL-terminated for libxml2
-    check(xmlTextWriterWriteAttribute(writer_.get(), xmlText(name), xmlText(copy.c_str())), name);
-  }
-  void nonEmpty(const char* name, const std::string& value) {
-    if (!value.empty()) text(name, value);
-  }
-  void flag(const char* name, bool value) { text(name, value ? "true" : "false"); }
-  void trueOnly(const char* name, bool value) {
-    if (value) flag(name, true);
-  }
-  void number(const char* name, double value) { text(name, formatDouble(value)); }
-  void number(const char* name, const std::optional<double>& value) {
-    if (value) number(name, *value);
-  }
-  template <typename Int>
-  void integer(const char* name, Int value) {
-    text(name, std::to_string(value));
-  }
-  template <typename Int>
-  void integer(const char* name, const std::optional<Int>& value) {
-    if (value) integer(name, *value);
-  }
-
-  // Where the next strings come from, for error messages ("variable 'torque'").
-  void at(std::string where) { where_ = std::move(where); }
-
-  std::string finish() {
-    check(xmlTextWriterEndDocument(writer_.get()), "xmlTextWriterEndDocument");
-    writer_.reset();  // flushes into the buffer
-    return std::string(reinterpret_cast<const char*>(xmlBufferContent(buffer_.get())),
-                       static_cast<std::size_t>(xmlBufferLength(buffer_.get())));
-  }
-
- private:
-  static void check(int rc, const char* what) {
-    if (rc < 0) throw Error(ErrorCode::Io, std::string("libxml2 xmlTextWriter failed at ") + what);
-  }
-
-  std::unique_ptr<xmlBuffer, BufferDeleter> buffer_;
-  std::unique_ptr<xmlTextWriter, WriterDeleter> writer_;
-  std::string element_;
-  std::string where_ = "fmiModelDescription";
-};
+using Writer = xml::TextWriter;
 
 void writeRoot(Writer& w, const ModelDescription& d) {
   w.start("fmiModelDescription");

@@ -22,14 +22,23 @@ struct ValidDeleter {
   void operator()(xmlSchemaValidCtxt* v) const { xmlSchemaFreeValidCtxt(v); }
 };
 
-std::unique_ptr<xmlSchema, SchemaDeleter> loadSchema(const std::filesystem::path& folder) {
-  const std::filesystem::path file = folder / "fmi2ModelDescription.xsd";
+// One version's schema: its root file and the name messages give it.
+struct SchemaFile {
+  const char* file;
+  const char* label;
+};
+constexpr SchemaFile kFmi2Schema{"fmi2ModelDescription.xsd", "FMI 2.0"};
+constexpr SchemaFile kFmi3Schema{"fmi3ModelDescription.xsd", "FMI 3.0"};
+
+std::unique_ptr<xmlSchema, SchemaDeleter> loadSchema(const std::filesystem::path& folder, const SchemaFile& which) {
+  const std::filesystem::path file = folder / which.file;
+  const std::string label = which.label;
   std::error_code ec;
   if (!std::filesystem::is_regular_file(file, ec))
-    throw Error(ErrorCode::Io, "cannot load the FMI 2.0 schema: " + file.string() + " does not exist");
+    throw Error(ErrorCode::Io, "cannot load the " + label + " schema: " + file.string() + " does not exist");
 
   std::unique_ptr<xmlSchemaParserCtxt, SchemaParserDeleter> parser(xmlSchemaNewParserCtxt(utf8Path(file).c_str()));
-  if (!parser) throw Error(ErrorCode::Io, "cannot load the FMI 2.0 schema " + file.string());
+  if (!parser) throw Error(ErrorCode::Io, "cannot load the " + label + " schema " + file.string());
   // Per-call collection of the schema parser's messages (never libxml2's global handlers).
   xml::MessageLog log;
   xmlSchemaSetParserStructuredErrors(parser.get(), xml::MessageLog::collect, &log);
@@ -37,16 +46,15 @@ std::unique_ptr<xmlSchema, SchemaDeleter> loadSchema(const std::filesystem::path
   if (!schema) {
     std::string detail;
     for (const xml::Message& m : log.errors) detail += "; " + xml::format(m);
-    throw Error(ErrorCode::Io, "cannot load the FMI 2.0 schema " + file.string() + detail);
+    throw Error(ErrorCode::Io, "cannot load the " + label + " schema " + file.string() + detail);
   }
   return schema;
 }
 
-}  // namespace
-
-std::vector<std::string> validateAgainstSchema(const std::string& xmlText, const std::filesystem::path& schemaFolder) {
+std::vector<std::string> validate(const std::string& xmlText, const std::filesystem::path& schemaFolder,
+                                  const SchemaFile& which) {
   xml::initialiseLibxml2();
-  const auto schema = loadSchema(schemaFolder);
+  const auto schema = loadSchema(schemaFolder, which);
 
   xml::DocPtr doc;
   try {
@@ -66,8 +74,18 @@ std::vector<std::string> validateAgainstSchema(const std::string& xmlText, const
   for (const xml::Message& m : log.errors) messages.push_back(xml::format(m));
   if (rc != 0 && messages.empty())
     messages.push_back(rc < 0 ? "libxml2 could not validate the document (internal error)"
-                              : "the document does not conform to the FMI 2.0 schema");
+                              : std::string("the document does not conform to the ") + which.label + " schema");
   return messages;
+}
+
+}  // namespace
+
+std::vector<std::string> validateAgainstSchema(const std::string& xmlText, const std::filesystem::path& schemaFolder) {
+  return validate(xmlText, schemaFolder, kFmi2Schema);
+}
+
+std::vector<std::string> validateAgainstFmi3Schema(const std::string& xmlText, const std::filesystem::path& schemaFolder) {
+  return validate(xmlText, schemaFolder, kFmi3Schema);
 }
 
 }  // namespace flexarm::md

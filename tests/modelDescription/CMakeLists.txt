@@ -8,7 +8,8 @@ set(md_core_tests
   sha1_test
   guid_test
   describe_test
-  rules_test)
+  rules_test
+  fmi3_export_test)
 foreach(t ${md_core_tests})
   flexarm_add_test(md_${t} SOURCES ${t}.cpp LIBS flexarm_md_core LABELS modelDescription)
 endforeach()
@@ -16,7 +17,9 @@ endforeach()
 set(md_xml_tests
   writer_test
   parser_test
-  xsd_check_test)
+  xsd_check_test
+  fmi3_writer_test)
 foreach(t ${md_xml_tests})
   flexarm_add_test(md_${t} SOURCES ${t}.cpp LIBS flexarm_md_xml LABELS modelDescription)
 endforeach()
+target_compile_definitions(md_fmi3_writer_test PRIVATE "FLEXARM_FMI3_SCHEMA_DIR=\"${FLEXARM_FMI3_STANDARD_DIR}/schema\"")
