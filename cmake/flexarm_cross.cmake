@@ -5,9 +5,10 @@
 #   sundials_<platform>   its CVODE (with the serial vector, dense matrix and linear solver it
 #                         carries), static, into build/cross/<platform>/sundials-install
 #   flexarm_cross_<platform>  this tree with FLEXARM_BINARIES_ONLY and the platform's toolchain
-#                         file: the FMU binaries (and the master where it builds), nothing that
-#                         runs at build time. The host build writes the descriptions and packs
-#                         every platform's binary into the one .fmu (cmake/flexarm_fmu.cmake).
+#                         file: the FMU binaries of both FMI versions (and the master where it
+#                         builds), nothing that runs at build time. The host build writes the
+#                         descriptions and packs every platform's binary into the .fmu of its
+#                         version (cmake/flexarm_fmu.cmake).
 #
 # Fused multiply-add is kept out of the cross builds where flags can reach it: aarch64 has it, and a
 # fused a*b+c rounds once where x86-64's baseline (no FMA: linux64 and win64) rounds twice.
@@ -37,10 +38,10 @@ else()
   set(flexarm_cross_make ${CMAKE_COMMAND} --build . --)
 endif()
 
-# flexarm_add_cross_platform(<name> TOOLCHAIN <file> FOLDER <binaries/ folder> SUFFIX <.dll|.so>
-#                            [EXECUTABLE_SUFFIX .exe] MASTER <ON|OFF> [EXTRA_FLAGS <flags>])
+# flexarm_add_cross_platform(<name> TOOLCHAIN <file> FOLDER <binaries/ folder> FMI3_FOLDER <tuple>
+#                            SUFFIX <.dll|.so> [EXECUTABLE_SUFFIX .exe] MASTER <ON|OFF> [EXTRA_FLAGS <flags>])
 function(flexarm_add_cross_platform name)
-  cmake_parse_arguments(ARG "" "TOOLCHAIN;FOLDER;SUFFIX;EXECUTABLE_SUFFIX;MASTER;EXTRA_FLAGS" "" ${ARGN})
+  cmake_parse_arguments(ARG "" "TOOLCHAIN;FOLDER;FMI3_FOLDER;SUFFIX;EXECUTABLE_SUFFIX;MASTER;EXTRA_FLAGS" "" ${ARGN})
   set(toolchain ${PROJECT_SOURCE_DIR}/cmake/toolchains/${ARG_TOOLCHAIN})
   set(prefix ${flexarm_cross_dir}/${name})
   set(sundials ${prefix}/sundials-install)
@@ -68,8 +69,9 @@ function(flexarm_add_cross_platform name)
   set(targets flexarm_fmu_binaries)
   set(byproducts ${prefix}/flexarm/tests/cross/drive/flexarm_fmu_drive${ARG_EXECUTABLE_SUFFIX})
   foreach(id ${flexarm_cross_fmu_ids})
-    list(APPEND byproducts ${binaries}/${id}/${id}${ARG_SUFFIX})
+    list(APPEND byproducts ${binaries}/${id}/${id}${ARG_SUFFIX} ${binaries}/fmi3/${id}/${id}${ARG_SUFFIX})
   endforeach()
+  list(APPEND byproducts ${prefix}/flexarm/tests/cross/drive/flexarm_fmu3_drive${ARG_EXECUTABLE_SUFFIX})
   if(ARG_MASTER)
     list(APPEND targets flexarm)
     list(APPEND byproducts ${prefix}/flexarm/tools/flexarm${ARG_EXECUTABLE_SUFFIX})
@@ -111,6 +113,7 @@ function(flexarm_add_cross_platform name)
 
   set_property(GLOBAL APPEND PROPERTY FLEXARM_CROSS_PLATFORMS ${name})
   set_property(GLOBAL PROPERTY FLEXARM_CROSS_${name}_FOLDER ${ARG_FOLDER})
+  set_property(GLOBAL PROPERTY FLEXARM_CROSS_${name}_FMI3_FOLDER ${ARG_FMI3_FOLDER})
   set_property(GLOBAL PROPERTY FLEXARM_CROSS_${name}_SUFFIX ${ARG_SUFFIX})
   set_property(GLOBAL PROPERTY FLEXARM_CROSS_${name}_BINARIES ${binaries})
   set_property(GLOBAL PROPERTY FLEXARM_CROSS_${name}_MASTER $<$<BOOL:${ARG_MASTER}>:${prefix}/flexarm/tools/flexarm>)
@@ -129,6 +132,8 @@ foreach(list_file ${fmu_lists})
 endforeach()
 set_property(GLOBAL PROPERTY FLEXARM_CROSS_FMU_IDS ${flexarm_cross_fmu_ids})
 include(${CMAKE_CURRENT_LIST_DIR}/cross/win64_master_libraries.cmake)
-flexarm_add_cross_platform(win64 TOOLCHAIN x86_64-w64-mingw32.cmake FOLDER win64 SUFFIX .dll EXECUTABLE_SUFFIX .exe MASTER ON)
-flexarm_add_cross_platform(aarch64 TOOLCHAIN aarch64-linux-gnu.cmake FOLDER aarch64-linux SUFFIX .so MASTER ON
+flexarm_add_cross_platform(win64 TOOLCHAIN x86_64-w64-mingw32.cmake FOLDER win64 FMI3_FOLDER x86_64-windows SUFFIX .dll
+                           EXECUTABLE_SUFFIX .exe MASTER ON)
+flexarm_add_cross_platform(aarch64 TOOLCHAIN aarch64-linux-gnu.cmake FOLDER aarch64-linux FMI3_FOLDER aarch64-linux
+                           SUFFIX .so MASTER ON
                            EXTRA_FLAGS -U__ARM_FEATURE_FMA)

@@ -1,18 +1,54 @@
 # flexarm_add_fmu(<modelIdentifier> DEFINITION <function> LIBS <slave libraries...>)
 #
-# Builds one FMI 2.0 co-simulation FMU:
-#   1. the shared library <modelIdentifier>.so: the generic entry points plus the slave, hidden
-#      visibility, a version script that exports only fmi2*, libstdc++/libgcc and SUNDIALS linked
-#      statically and every archive's symbols kept local (--exclude-libs,ALL), unused sections
-#      dropped and the static symbol table stripped;
-#   2. <modelIdentifier>_md_gen, a host program that writes modelDescription.xml and
+# Builds one co-simulation FMU in both FMI versions from the same compiled slave:
+#   1. the shared libraries <modelIdentifier>.so: the FMI 2.0 entry points plus the slave, and the
+#      FMI 3.0 ones (target <id>_fmi3) plus the same slave (flexarm_fmu_binary_properties);
+#   2. <modelIdentifier>_md_gen, a host program that writes both versions' modelDescription.xml and
 #      documentation/index.html from the same variable table, after the FMI rule checks and (when
-#      the schema folder exists) XSD validation;
-#   3. the zip <modelIdentifier>.fmu in FLEXARM_FMU_OUTPUT_DIR with the standard layout, holding
-#      binaries/linux64 and, with FLEXARM_CROSS, binaries/win64 and binaries/aarch64-linux built by
-#      cmake/flexarm_cross.cmake (docs/platforms.md).
+#      the schema folders exist) XSD validation;
+#   3. the zips <modelIdentifier>.fmu (FMI 2.0) and fmi3/<modelIdentifier>.fmu (FMI 3.0) in
+#      FLEXARM_FMU_OUTPUT_DIR with the standard layouts, holding binaries/linux64 (x86_64-linux) and,
+#      with FLEXARM_CROSS, binaries/win64 (x86_64-windows) and binaries/aarch64-linux built by
+#      cmake/flexarm_cross.cmake (docs/platforms.md). An FMU archive holds one modelDescription.xml,
+#      whose fmiVersion says which standard it follows, hence one archive per version.
 set(FLEXARM_FMU_OUTPUT_DIR "${PROJECT_BINARY_DIR}/fmus" CACHE INTERNAL "Folder where every packaged .fmu lands")
 set(FLEXARM_FMU_STAGING_DIR "${PROJECT_BINARY_DIR}/fmu_staging" CACHE INTERNAL "Unzipped FMU trees")
+
+# The shared library of one FMU binary (FMI 2.0 or 3.0): named <id><suffix> in `folder`, hidden
+# visibility, only the version's functions exported (`map`; on Windows the FMIx_Export
+# declarations), libstdc++/libgcc and SUNDIALS linked statically and every archive's symbols kept
+# local (--exclude-libs,ALL), unused sections dropped and the static symbol table stripped.
+function(flexarm_fmu_binary_properties target id definition map folder)
+  target_compile_definitions(${target} PRIVATE FLEXARM_FMU_DEFINITION=${definition}
+                             $<$<NOT:$<BOOL:${FLEXARM_SANITIZE}>>:FLEXARM_STATIC_LIBSTDCXX>)
+  # A DLL is a RUNTIME output on Windows, a .so a LIBRARY output elsewhere: both land in one folder.
+  set_target_properties(${target} PROPERTIES
+    PREFIX "" OUTPUT_NAME ${id}
+    LIBRARY_OUTPUT_DIRECTORY ${folder}
+    RUNTIME_OUTPUT_DIRECTORY ${folder}
+    ARCHIVE_OUTPUT_DIRECTORY ${folder}/import)
+  if(WIN32)
+    # PE: the fmi2* (fmi3*) functions are the only __declspec(dllexport) symbols (fmi2/fmi2Functions.h,
+    # fmi3/fmi3Functions.h), which turns ld's export-everything default off; -static takes libstdc++,
+    # libgcc and winpthread into the DLL, so it needs only KERNEL32 and msvcrt (tests/cross checks both).
+    target_link_options(${target} PRIVATE -Wl,--exclude-libs,ALL -Wl,--no-undefined -Wl,--gc-sections
+                        -Wl,--strip-all -static -static-libstdc++ -static-libgcc)
+  else()
+    set_target_properties(${target} PROPERTIES LINK_DEPENDS ${map})
+    target_link_options(${target} PRIVATE
+      -Wl,--version-script=${map}
+      -Wl,--exclude-libs,ALL
+      # Sanitizer runtimes live in the executable under clang, so a sanitized FMU leaves them undefined.
+      $<$<NOT:$<BOOL:${FLEXARM_SANITIZE}>>:-Wl,--no-undefined>
+      -Wl,--gc-sections
+      # Only the dynamic symbols (the fmi2* or fmi3* functions) are needed; the sanitizer builds keep
+      # the symbol table for their reports.
+      $<$<BOOL:${FLEXARM_SANITIZE}>:-Wl,--strip-debug>
+      $<$<NOT:$<BOOL:${FLEXARM_SANITIZE}>>:-Wl,--strip-all>
+      $<$<NOT:$<BOOL:${FLEXARM_SANITIZE}>>:-static-libstdc++>
+      $<$<NOT:$<BOOL:${FLEXARM_SANITIZE}>>:-static-libgcc>)
+  endif()
+endfunction()
 
 function(flexarm_add_fmu id)
   cmake_parse_arguments(ARG "" "DEFINITION" "LIBS" ${ARGN})
@@ -22,37 +58,17 @@ function(flexarm_add_fmu id)
   set(fmu_dir ${PROJECT_SOURCE_DIR}/fmu)
 
   add_library(${id} SHARED ${fmu_dir}/fmi2_entry_points.cpp ${fmu_dir}/this_fmu.cpp ${fmu_dir}/runtime_unload.cpp)
-  target_compile_definitions(${id} PRIVATE FLEXARM_FMU_DEFINITION=${ARG_DEFINITION}
-                             $<$<NOT:$<BOOL:${FLEXARM_SANITIZE}>>:FLEXARM_STATIC_LIBSTDCXX>)
   target_link_libraries(${id} PRIVATE ${ARG_LIBS} flexarm_fmu_core flexarm_warnings)
-  # A DLL is a RUNTIME output on Windows, a .so a LIBRARY output elsewhere: both land in one folder.
-  set_target_properties(${id} PROPERTIES
-    PREFIX "" OUTPUT_NAME ${id}
-    LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/fmu_binaries/${id}
-    RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/fmu_binaries/${id}
-    ARCHIVE_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/fmu_binaries/${id}/import)
-  if(WIN32)
-    # PE: the fmi2* functions are the only __declspec(dllexport) symbols (fmi2/fmi2Functions.h),
-    # which turns ld's export-everything default off; -static takes libstdc++, libgcc and
-    # winpthread into the DLL, so it needs only KERNEL32 and msvcrt (tests/cross checks both).
-    target_link_options(${id} PRIVATE -Wl,--exclude-libs,ALL -Wl,--no-undefined -Wl,--gc-sections
-                        -Wl,--strip-all -static -static-libstdc++ -static-libgcc)
-  else()
-    set_target_properties(${id} PROPERTIES LINK_DEPENDS ${fmu_dir}/exports.map)
-    target_link_options(${id} PRIVATE
-      -Wl,--version-script=${fmu_dir}/exports.map
-      -Wl,--exclude-libs,ALL
-      # Sanitizer runtimes live in the executable under clang, so a sanitized FMU leaves them undefined.
-      $<$<NOT:$<BOOL:${FLEXARM_SANITIZE}>>:-Wl,--no-undefined>
-      -Wl,--gc-sections
-      # Only the dynamic symbols (the fmi2* functions) are needed; the sanitizer builds keep the
-      # symbol table for their reports.
-      $<$<BOOL:${FLEXARM_SANITIZE}>:-Wl,--strip-debug>
-      $<$<NOT:$<BOOL:${FLEXARM_SANITIZE}>>:-Wl,--strip-all>
-      $<$<NOT:$<BOOL:${FLEXARM_SANITIZE}>>:-static-libstdc++>
-      $<$<NOT:$<BOOL:${FLEXARM_SANITIZE}>>:-static-libgcc>)
-  endif()
+  flexarm_fmu_binary_properties(${id} ${id} ${ARG_DEFINITION} ${fmu_dir}/exports.map ${PROJECT_BINARY_DIR}/fmu_binaries/${id})
+  # The FMI 3.0 version: the same compiled slave, linked with the FMI 3.0 layer (whose entry points
+  # are compiled once for every FMU), into a binary of the same name in its own folder.
+  add_library(${id}_fmi3 SHARED $<TARGET_OBJECTS:flexarm_fmi3_entry_points> ${fmu_dir}/this_fmu.cpp
+              ${fmu_dir}/runtime_unload.cpp)
+  target_link_libraries(${id}_fmi3 PRIVATE ${ARG_LIBS} flexarm_fmu3_core flexarm_fmu_core flexarm_warnings)
+  flexarm_fmu_binary_properties(${id}_fmi3 ${id} ${ARG_DEFINITION} ${fmu_dir}/exports_fmi3.map
+                                ${PROJECT_BINARY_DIR}/fmu_binaries/fmi3/${id})
   set_property(GLOBAL APPEND PROPERTY FLEXARM_FMUS ${id})
+  set_property(GLOBAL APPEND PROPERTY FLEXARM_FMI3_BINARIES ${id}_fmi3)
   if(FLEXARM_BINARIES_ONLY)
     # A cross build (cmake/flexarm_cross.cmake) makes the binary only; the host build describes
     # and packages it.
@@ -67,7 +83,7 @@ function(flexarm_add_fmu id)
   add_executable(${id}_md_gen ${fmu_dir}/this_fmu.cpp)
   target_compile_definitions(${id}_md_gen PRIVATE FLEXARM_FMU_DEFINITION=${ARG_DEFINITION})
   target_link_libraries(${id}_md_gen PRIVATE flexarm_md_gen_main ${ARG_LIBS} flexarm_fmu_documentation flexarm_md_xml
-                        flexarm_warnings)
+                        flexarm_fmu3_core flexarm_warnings)
 
   set(stage ${FLEXARM_FMU_STAGING_DIR}/${id})
   # The cross-built binaries of the same FMU (FLEXARM_CROSS, cmake/flexarm_cross.cmake), each into
@@ -106,5 +122,37 @@ function(flexarm_add_fmu id)
   add_custom_target(${id}_fmu ALL DEPENDS ${fmu})
   if(cross_targets)
     add_dependencies(${id}_fmu ${cross_targets})
+  endif()
+
+  # The FMI 3.0 archive fmi3/<id>.fmu: its description from the same table (md_gen --fmi3-out,
+  # checked against the FMI 3.0 schema), the binaries in the FMI 3.0 platform-tuple folders.
+  set(stage3 ${FLEXARM_FMU_STAGING_DIR}/fmi3/${id})
+  set(cross_copies3)
+  set(cross_files3)
+  foreach(platform ${platforms})
+    get_property(folder GLOBAL PROPERTY FLEXARM_CROSS_${platform}_FMI3_FOLDER)
+    get_property(suffix GLOBAL PROPERTY FLEXARM_CROSS_${platform}_SUFFIX)
+    get_property(binaries GLOBAL PROPERTY FLEXARM_CROSS_${platform}_BINARIES)
+    set(binary ${binaries}/fmi3/${id}/${id}${suffix})
+    list(APPEND cross_copies3 COMMAND ${CMAKE_COMMAND} -E make_directory ${stage3}/binaries/${folder}
+                              COMMAND ${CMAKE_COMMAND} -E copy ${binary} ${stage3}/binaries/${folder}/${id}${suffix})
+    list(APPEND cross_files3 ${binary})
+  endforeach()
+  set(fmu3 ${FLEXARM_FMU_OUTPUT_DIR}/fmi3/${id}.fmu)
+  add_custom_command(OUTPUT ${fmu3}
+    COMMAND ${CMAKE_COMMAND} -E rm -rf ${stage3}
+    COMMAND $<TARGET_FILE:${id}_md_gen> --fmi3-out ${stage3} --fmi3-schema ${FLEXARM_FMI3_STANDARD_DIR}/schema
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${stage3}/binaries/x86_64-linux ${FLEXARM_FMU_OUTPUT_DIR}/fmi3
+    COMMAND ${CMAKE_COMMAND} -E copy $<TARGET_FILE:${id}_fmi3> ${stage3}/binaries/x86_64-linux/${id}.so
+    ${cross_copies3}
+    COMMAND ${CMAKE_COMMAND} -E rm -f ${fmu3}
+    COMMAND ${CMAKE_COMMAND} -E chdir ${stage3}
+            ${CMAKE_COMMAND} -E tar cf ${fmu3} --format=zip modelDescription.xml binaries documentation
+    DEPENDS ${id}_fmi3 ${id}_md_gen ${cross_files3}
+    COMMENT "Packaging fmi3/${id}.fmu"
+    VERBATIM)
+  add_custom_target(${id}_fmi3_fmu ALL DEPENDS ${fmu3})
+  if(cross_targets)
+    add_dependencies(${id}_fmi3_fmu ${cross_targets})
   endif()
 endfunction()

@@ -29,11 +29,12 @@ std::uint16_t settableStates(const md::VariableDeclaration& d) {
 }  // namespace
 
 FmuDefinition::FmuDefinition(md::ModelInfo info, std::vector<md::VariableDeclaration> declarations,
-                             SlaveFactory factory, std::string documentationHtml)
+                             SlaveFactory factory, std::string documentationHtml, md::Fmi3ExportOptions fmi3)
     : declarations_(std::move(declarations)),
       description_(md::describe(info, declarations_)),
       factory_(std::move(factory)),
-      documentationHtml_(std::move(documentationHtml)) {
+      documentationHtml_(std::move(documentationHtml)),
+      fmi3Options_(std::move(fmi3)) {
   for (const auto& c : info.logCategories) logCategoryNames_.push_back(c.name);
   for (std::size_t i = 0; i < declarations_.size(); ++i) {
     // The project's value references are small constants (a rule of the variable tables keeps

@@ -12,6 +12,7 @@
 #include "fmu/call_state.hpp"
 #include "fmu/slave.hpp"
 #include "modelDescription/describe.hpp"
+#include "modelDescription/fmi3_export.hpp"
 #include "modelDescription/model_description.hpp"
 
 namespace flexarm::fmu {
@@ -20,8 +21,10 @@ using SlaveFactory = std::function<std::unique_ptr<Slave>(const SlaveContext&)>;
 
 class FmuDefinition {
  public:
+  // fmi3: what the FMU declares for its FMI 3.0 version beyond the variable table (its clocks, the
+  // order of the output derivatives its slave gives); fmu/fmi3_definition.hpp builds that version.
   FmuDefinition(md::ModelInfo info, std::vector<md::VariableDeclaration> declarations, SlaveFactory factory,
-                std::string documentationHtml);
+                std::string documentationHtml, md::Fmi3ExportOptions fmi3 = {});
 
   const md::ModelDescription& description() const { return description_; }
   const std::string& guid() const { return description_.guid; }
@@ -29,6 +32,7 @@ class FmuDefinition {
   const std::vector<md::VariableDeclaration>& declarations() const { return declarations_; }
   const std::vector<std::string>& logCategoryNames() const { return logCategoryNames_; }
   const std::string& documentationHtml() const { return documentationHtml_; }
+  const md::Fmi3ExportOptions& fmi3Options() const { return fmi3Options_; }
   std::unique_ptr<Slave> createSlave(const SlaveContext& context) const { return factory_(context); }
   // Table index of the variable with this value reference in the value-reference space of `type`.
   std::optional<std::size_t> indexOf(md::VariableType type, std::uint32_t valueReference) const {
@@ -47,6 +51,7 @@ class FmuDefinition {
   md::ModelDescription description_;
   SlaveFactory factory_;
   std::string documentationHtml_;
+  md::Fmi3ExportOptions fmi3Options_;
   std::vector<std::string> logCategoryNames_;
   // Per value-reference space (Real, Integer, Boolean, String), the table index + 1 of each value
   // reference, 0 where there is none: a dense look-up, since every FMI get and set goes through it.

@@ -84,6 +84,17 @@ class Instance {
 
   CallState state() const { return state_; }
 
+  // For the FMI 3.0 layer, which runs its calls on an instance of this one (fmu/fmi3_instance.hpp).
+  InstanceLogger& logger() { return logger_; }
+  const Slave& slave() const { return *slave_; }
+  double time() const { return time_; }
+  // After fmi2Discard (StepFailed) the slave holds the state at the step's start: FMI 3.0 leaves
+  // the instance "in the same state as before the call" (section 2.2.3, fmi3Discard), so that a
+  // step may be retried, which FMI 2.0's StepFailed does not allow.
+  void resumeAfterDiscard() {
+    if (state_ == CallState::StepFailed) state_ = CallState::StepComplete;
+  }
+
  private:
   Instance(const FmuDefinition& definition, std::string name, std::string resourceLocation,
            const fmi2CallbackFunctions& functions, bool loggingOn);

@@ -77,6 +77,14 @@ class Slave {
     (void)knownIndex;
     throw Error(ErrorCode::Unsupported, "directional derivatives are not provided by this FMU");
   }
+  // d^order(output)/dt^order at the current communication point with the inputs held over the
+  // step, by table index (fmi3GetOutputDerivatives); throws Unsupported when the slave cannot give
+  // it (and its FMU then declares maxOutputDerivativeOrder = 0). Called after updateOutputs().
+  virtual double outputDerivative(std::size_t outputIndex, int order) const {
+    (void)outputIndex;
+    (void)order;
+    throw Error(ErrorCode::Unsupported, "output derivatives are not provided by this FMU");
+  }
 };
 
 // The variable access of a Slave, written once over a plain variables struct and its table.

@@ -17,6 +17,7 @@ add_library(flexarm_model STATIC
   zoh_stepper.cpp
   modal_zoh_stepper.cpp
   arm_integrator.cpp
+  arm_output_rates.cpp
   cvode_stepper.cpp
   sundials_handles.cpp
   simulation.cpp

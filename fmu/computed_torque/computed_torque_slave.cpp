@@ -102,7 +102,11 @@ const FmuDefinition& computedTorqueControllerFmu() {
         return info;
       }(),
       ctTable().declarations(), [](const SlaveContext& c) { return std::make_unique<ComputedTorqueSlave>(c); },
-      kDocumentation);
+      kDocumentation,
+      // FMI 3.0: the control computer's sampling instants as a time-based periodic clock.
+      md::Fmi3ExportOptions{{{"sampleClock", "samplePeriod",
+                              "The control computer's sampling instants t_start + k samplePeriod: the command is "
+                              "computed from the measurements"}}});
   return definition;
 }
 

@@ -134,7 +134,11 @@ const FmuDefinition& lqrControllerFmu() {
         info.defaultExperiment.stepSize = 1e-3;
         return info;
       }(),
-      lqrTable().declarations(), [](const SlaveContext& c) { return std::make_unique<LqrSlave>(c); }, kDocumentation);
+      lqrTable().declarations(), [](const SlaveContext& c) { return std::make_unique<LqrSlave>(c); }, kDocumentation,
+      // FMI 3.0: the control computer's sampling instants as a time-based periodic clock.
+      md::Fmi3ExportOptions{{{"sampleClock", "samplePeriod",
+                              "The control computer's sampling instants t_start + k samplePeriod: the observer "
+                              "updates and the command is computed"}}});
   return definition;
 }
 

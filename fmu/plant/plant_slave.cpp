@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "common/error.hpp"
+#include "model/arm_output_rates.hpp"
 
 namespace flexarm::fmu {
 namespace {
@@ -74,7 +75,7 @@ const VariableTable<V>& plantTable() {
       variable("stepper", vr::kStepper, &V::stepper).parameter().enumeration("flexarm.Stepper").range(1, 2)
           .describe("exact: zero-order-hold matrix exponential; cvode: SUNDIALS BDF"),
       variable("relativeTolerance", vr::kRelativeTolerance, &V::relativeTolerance).parameter().range(1e-14, 0.1)
-          .describe("CVODE relative tolerance (fmi2SetupExperiment's tolerance overrides it)"),
+          .describe("CVODE relative tolerance (the experiment's tolerance overrides it)"),
       variable("absoluteTolerance", vr::kAbsoluteTolerance, &V::absoluteTolerance).parameter().range(1e-20, 1)
           .describe("CVODE absolute tolerance"),
       variable("maxSolverSteps", vr::kMaxSolverSteps, &V::maxSolverSteps).parameter().range(1, 100000000)
@@ -161,7 +162,9 @@ md::ModelInfo plantInfo(const std::vector<md::VariableDeclaration>& declarations
 const FmuDefinition& flexibleArmFmu() {
   static const FmuDefinition definition(
       plantInfo(plantTable().declarations()), plantTable().declarations(),
-      [](const SlaveContext& context) { return std::make_unique<PlantSlave>(context); }, kDocumentation);
+      [](const SlaveContext& context) { return std::make_unique<PlantSlave>(context); }, kDocumentation,
+      // FMI 3.0: the first time derivative of every continuous output (PlantSlave::outputDerivative).
+      md::Fmi3ExportOptions{{}, 1});
   return definition;
 }
 
@@ -370,6 +373,27 @@ double PlantSlave::partialDerivative(std::size_t unknownIndex, std::size_t known
   if (decls[unknownIndex].valueReference == vr::kTipAcceleration && model_)
     return model_->arm->feedthrough(model::ArmOutput::TipAcceleration);
   return 0.0;
+}
+
+double PlantSlave::outputDerivative(std::size_t outputIndex, int order) const {
+  if (order != 1) throw Error(ErrorCode::Unsupported, "only the first derivative is provided (maxOutputDerivativeOrder = 1)");
+  if (!model_) throw Error(ErrorCode::InvalidState, "output derivatives need the model built at initialisation");
+  // With the torque held over the step (model/arm_output_rates.hpp), at the state of the current
+  // point in physical coordinates.
+  const Eigen::VectorXd x = initialized_ ? model_->integrator->physicalState() : initialState(*model_->arm);
+  const model::ArmOutputs rate = model::outputRates(*model_->arm, x, vars_.torque);
+  switch (plantTable().declarations()[outputIndex].valueReference) {
+    case vr::kHubAngle: return rate.hubAngle;
+    case vr::kHubVelocity: return rate.hubVelocity;
+    case vr::kTipDisplacement: return rate.tipDisplacement;
+    case vr::kTipDeflection: return rate.tipDeflection;
+    case vr::kTipVelocity: return rate.tipVelocity;
+    case vr::kTipAcceleration: return rate.tipAcceleration;
+    case vr::kKineticEnergy: return rate.kineticEnergy;
+    case vr::kPotentialEnergy: return rate.potentialEnergy;
+    default: break;
+  }
+  throw Error(ErrorCode::Unsupported, "'" + plantTable().declarations()[outputIndex].name + "' is not a continuous output");
 }
 
 }  // namespace flexarm::fmu

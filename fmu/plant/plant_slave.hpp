@@ -70,6 +70,7 @@ class PlantSlave final : public SlaveWithVariables<PlantVariables> {
   // The energies are computed when read (they cost O(n^2) with the CVODE stepper).
   double getReal(std::size_t index) const override;
   double partialDerivative(std::size_t unknownIndex, std::size_t knownIndex) const override;
+  double outputDerivative(std::size_t outputIndex, int order) const override;
 
  private:
   struct Model {

@@ -126,7 +126,11 @@ const FmuDefinition& rigAdapterFmu() {
         return info;
       }(),
       rigTable().declarations(),
-      [](const SlaveContext& context) { return std::make_unique<RigAdapterSlave>(context); }, kDocumentation);
+      [](const SlaveContext& context) { return std::make_unique<RigAdapterSlave>(context); }, kDocumentation,
+      // FMI 3.0: the converters' sampling instants as a time-based periodic clock (fmi3_export.hpp).
+      md::Fmi3ExportOptions{{{"sampleClock", "samplePeriod",
+                              "The converters' sampling instants t_start + k samplePeriod: the sensors are sampled "
+                              "and the torque command is taken (the D/A follows computationTime later)"}}});
   return definition;
 }
 

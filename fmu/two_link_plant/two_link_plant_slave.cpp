@@ -100,7 +100,7 @@ const VariableTable<V>& twoLinkTable() {
     t.push_back(variable("shearCorrection", vr::kShearCorrection, &V::shearCorrection).parameter()
                     .describe("Lower the modal frequencies by shear deformation (seed 002 eqs 23-30)"));
     t.push_back(variable("relativeTolerance", vr::kRelativeTolerance, &V::relativeTolerance).parameter()
-                    .range(1e-14, 0.1).describe("CVODE relative tolerance (fmi2SetupExperiment's tolerance overrides it)"));
+                    .range(1e-14, 0.1).describe("CVODE relative tolerance (the experiment's tolerance overrides it)"));
     t.push_back(variable("absoluteTolerance", vr::kAbsoluteTolerance, &V::absoluteTolerance).parameter()
                     .range(1e-20, 1).describe("CVODE absolute tolerance"));
     t.push_back(variable("maxSolverSteps", vr::kMaxSolverSteps, &V::maxSolverSteps).parameter().range(1, 100000000)

@@ -22,3 +22,15 @@ add_dependencies(read_independence_test flexarm_crosscheck_files)
 foreach(id ${fmu_ids})
   add_dependencies(read_independence_test ${id}_fmu)
 endforeach()
+
+# The FMI 3.0 versions (build/fmus/fmi3/), driven through their own C ABI beside the FMI 2.0 ones.
+foreach(t fmi3_results_test)
+  flexarm_add_test(${t} SOURCES ${t}.cpp LIBS flexarm_importer flexarm_check flexarm_fmi3_headers LibXml2::LibXml2
+                   Threads::Threads LABELS fmu)
+  target_compile_definitions(${t} PRIVATE "FLEXARM_CROSSCHECK_DIR=\"${FLEXARM_CROSSCHECK_DIR}\""
+                             "FLEXARM_FMI3_SCHEMA_DIR=\"${FLEXARM_FMI3_STANDARD_DIR}/schema\"")
+  add_dependencies(${t} flexarm_crosscheck_files)
+  foreach(id ${fmu_ids})
+    add_dependencies(${t} ${id}_fmu ${id}_fmi3_fmu)
+  endforeach()
+endforeach()

@@ -9,9 +9,8 @@
 #include <cstring>
 #include <filesystem>
 
+#include "cross_check_experiment.hpp"
 #include "fmu_test_support.hpp"
-#include "tools/check/cross_check_files.hpp"
-#include "tools/check/input_signals.hpp"
 
 namespace flexarm::test {
 namespace {
@@ -25,37 +24,6 @@ std::vector<std::string> packagedModels() {
     if (entry.path().extension() == ".fmu") models.push_back(entry.path().stem().string());
   std::sort(models.begin(), models.end());
   return models;
-}
-
-fs::path crossCheckFile(const std::string& model, const std::string& suffix) {
-  return fs::path(FLEXARM_CROSSCHECK_DIR) / model / (model + suffix);
-}
-
-struct Experiment {
-  check::ReferenceOptions options;
-  check::InputSignals signals;
-  std::vector<const md::ScalarVariable*> inputs;  // in the order of the signals' columns
-  long steps = 0;
-  double time(long k) const { return options.startTime + static_cast<double>(k) * options.stepSize; }
-};
-
-Experiment experimentOf(const md::ModelDescription& d, const std::string& model) {
-  Experiment e;
-  e.options = check::readReferenceOptions(crossCheckFile(model, "_ref.opt"));
-  e.steps = std::lround((e.options.stopTime - e.options.startTime) / e.options.stepSize);
-  const fs::path inputFile = crossCheckFile(model, "_in.csv");
-  if (!fs::exists(inputFile)) return e;
-  const check::TimeSeries in = check::readCrossCheckCsv(inputFile);
-  std::vector<check::InputColumn> columns;
-  for (std::size_t c = 0; c < in.names.size(); ++c) {
-    const md::ScalarVariable* v = d.findVariable(in.names[c]);
-    if (v == nullptr) throw std::runtime_error(model + ": input file names unknown variable " + in.names[c]);
-    e.inputs.push_back(v);
-    const bool discrete = v->type != md::VariableType::Real || v->variability != md::Variability::Continuous;
-    columns.push_back({in.names[c], discrete, in.columns[c]});
-  }
-  e.signals = check::InputSignals(in.time, std::move(columns));
-  return e;
 }
 
 // The bits of every Real, Integer and Boolean variable, in description order.
