@@ -79,7 +79,8 @@ class VariableBuilder {
   }
   VariableBuilder& range(double lo, double hi) {
     auto& d = entry_.declaration;
-    if (d.type == md::VariableType::Integer) {
+    // An Enumeration is an integer as well: its range is an integer range (FMI 2.0 section 2.2.7).
+    if (d.type == md::VariableType::Integer || d.type == md::VariableType::Enumeration) {
       d.integerMin = static_cast<std::int32_t>(lo);
       d.integerMax = static_cast<std::int32_t>(hi);
     } else {

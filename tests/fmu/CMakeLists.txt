@@ -24,7 +24,7 @@ foreach(id ${fmu_ids})
 endforeach()
 
 # The FMI 3.0 versions (build/fmus/fmi3/), driven through their own C ABI beside the FMI 2.0 ones.
-foreach(t fmi3_results_test)
+foreach(t fmi3_results_test fmi3_calling_sequence_test fmi3_fmu_state_test fmi3_clocks_test fmi3_derivatives_test)
   flexarm_add_test(${t} SOURCES ${t}.cpp LIBS flexarm_importer flexarm_check flexarm_fmi3_headers LibXml2::LibXml2
                    Threads::Threads LABELS fmu)
   target_compile_definitions(${t} PRIVATE "FLEXARM_CROSSCHECK_DIR=\"${FLEXARM_CROSSCHECK_DIR}\""
