@@ -60,7 +60,7 @@ std::string fmi3DocumentationPage(const Fmi3Definition& definition) {
        << "<li>providesDirectionalDerivatives, providesAdjointDerivatives: " << yesNo(cs.providesDirectionalDerivatives)
        << ", " << yesNo(cs.providesAdjointDerivatives) << "</li>\n"
        << "<li>maxOutputDerivativeOrder: " << cs.maxOutputDerivativeOrder << "</li>\n"
-       << "<li>hasEventMode: " << yesNo(cs.hasEventMode) << (cs.hasEventMode ? " (the sampling clocks above)" : "")
+       << "<li>hasEventMode: " << yesNo(cs.hasEventMode) << (cs.hasEventMode ? " (direct feedthrough at a communication point; the clocks above, if any)" : "")
        << "; mightReturnEarlyFromDoStep: " << yesNo(cs.mightReturnEarlyFromDoStep) << "</li>\n"
        << "<li>No intermediate update, no structural parameters, Co-Simulation only.</li>\n"
        << "<li>Several instances may run side by side, in threads (no global state).</li>\n</ul>\n</body>\n</html>\n";

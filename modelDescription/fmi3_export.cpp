@@ -236,8 +236,10 @@ Fmi3Export exportFmi3(const ModelDescription& fmi2, const std::vector<VariableDe
   d.coSimulation.providesDirectionalDerivatives = cs.providesDirectionalDerivative;
   d.coSimulation.providesAdjointDerivatives = cs.providesDirectionalDerivative;
   d.coSimulation.maxOutputDerivativeOrder = options.maxOutputDerivativeOrder;
-  // Clocks need Event Mode (section 4.4, hasEventMode); in it a step returns early at a tick.
-  d.coSimulation.hasEventMode = !options.clocks.empty();
+  // Every FMU supports Event Mode (section 4.4, hasEventMode): there an importer sets inputs and
+  // reads the outputs that follow them at a communication point, the direct feedthrough that Step
+  // Mode has not (section 4.1), and an FMU with clocks needs it. A step returns early at a tick.
+  d.coSimulation.hasEventMode = true;
   d.coSimulation.mightReturnEarlyFromDoStep = !options.clocks.empty();
   d.units = fmi2.units;
   d.typeDefinitions = fmi2.typeDefinitions;

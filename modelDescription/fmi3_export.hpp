@@ -14,6 +14,8 @@
 //   - the FMU's sampling as time-based periodic input clocks (2.2.9.1), intervalVariability fixed:
 //     the interval is the value of a fixed parameter (the sample period), intervalDecimal its start
 //     value, which fmi3SetIntervalDecimal may change in Initialization Mode;
+//   - Event Mode for every FMU (hasEventMode: the standard's place for direct feedthrough at a
+//     communication point, section 4.1; and required with clocks, 4.4);
 //   - Outputs and InitialUnknowns (2.4.8) with dependencies as value references. FMI 3.0 counts
 //     parameters among the knowns of Outputs at communication points (2.4.8, dependencies), where
 //     FMI 2.0 does not: an output's dependencies are every variable its dependsOn names, in both

@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "fmi3_test_support.hpp"
+#include "fmu_test_support.hpp"
 
 namespace flexarm::test {
 namespace {
@@ -29,7 +30,7 @@ void expectFmi3Names(const Fmi3MessageLog& log) {
   }
 }
 
-TEST(Fmi3CallingSequence, InstantiationRefusesWrongTokensBlankNamesEventModeWithoutClocksAndOtherInterfaces) {
+TEST(Fmi3CallingSequence, InstantiationRefusesWrongTokensBlankNamesIntermediateVariablesAndOtherInterfaces) {
   const auto& f = plant().f();
   Fmi3MessageLog log;
   const std::string token = plant().description().instantiationToken;
@@ -42,11 +43,6 @@ TEST(Fmi3CallingSequence, InstantiationRefusesWrongTokensBlankNamesEventModeWith
                                       recordFmi3Message, nullptr),
             nullptr);
   EXPECT_TRUE(log.contains("instanceName is NULL or blank"));
-  // The plant has no clocks, hence no Event Mode (section 2.3.1: the FMU must raise an error).
-  EXPECT_EQ(f.InstantiateCoSimulation("p", token.c_str(), nullptr, false, false, true, false, nullptr, 0, &log,
-                                      recordFmi3Message, nullptr),
-            nullptr);
-  EXPECT_TRUE(log.contains("hasEventMode = false"));
   const fmi3ValueReference torque = plant().description().variable("torque").valueReference;
   EXPECT_EQ(f.InstantiateCoSimulation("p", token.c_str(), nullptr, false, false, false, false, &torque, 1, &log,
                                       recordFmi3Message, nullptr),
@@ -187,6 +183,34 @@ TEST(Fmi3CallingSequence, ArraysAreReadAndSetWholeInRowMajorOrder) {
   ASSERT_EQ(f.GetFloat64(raw.i(), &joints, 1, angles, 2), fmi3OK);
   EXPECT_EQ(angles[0], 0.1);
   EXPECT_EQ(angles[1], -0.2);
+}
+
+// Section 4.1: Step Mode has no direct feedthrough; Event Mode at a communication point has. The
+// plant's tipAcceleration there follows the torque set in the same Event Mode, with the values the
+// FMI 2.0 version gives when its torque is set and the acceleration read at the same point.
+TEST(Fmi3CallingSequence, EventModeAtACommunicationPointGivesTheOutputsThatFollowTheInputs) {
+  const importer::FmuPackage fmi2(fs::path(FLEXARM_FMU_OUTPUT_DIR) / "FlexibleArm.fmu");
+  RawInstance v2(fmi2, "fmi2");
+  v2.initialise();
+  Fmi3Raw raw(plant(), "plant", {.eventModeUsed = true});
+  ASSERT_EQ(raw.initialise(), fmi3OK) << raw.log().text();  // now in Event Mode (section 2.3.3)
+  const fmi2ValueReference torque2 = vr(fmi2.description(), "torque"), acceleration2 = vr(fmi2.description(), "tipAcceleration");
+  for (int k = 0; k < 20; ++k) {
+    const double t = k * 1e-3, torque = 0.05 * (k % 7) - 0.1;
+    ASSERT_EQ(raw.setReal("torque", torque), fmi3OK);
+    v2.setReal(torque2, torque);
+    EXPECT_EQ(raw.real("tipAcceleration"), v2.real(acceleration2)) << "t = " << t;
+    bool needUpdate = true, terminate = true, nominals = true, values = true, nextDefined = true;
+    double next = 0.0;
+    ASSERT_EQ(raw.f().UpdateDiscreteStates(raw.i(), &needUpdate, &terminate, &nominals, &values, &nextDefined, &next), fmi3OK);
+    EXPECT_FALSE(needUpdate || terminate || nextDefined);
+    ASSERT_EQ(raw.f().EnterStepMode(raw.i()), fmi3OK);
+    bool event = true;
+    ASSERT_EQ(raw.step(t, 1e-3, &event), fmi3OK);
+    EXPECT_FALSE(event) << "the plant has no event of its own";
+    ASSERT_EQ(v2.f().doStep(v2.c(), t, 1e-3, fmi2True), fmi2OK);
+    ASSERT_EQ(raw.f().EnterEventMode(raw.i()), fmi3OK);
+  }
 }
 
 TEST(Fmi3CallingSequence, StartValuesCanBeReadBeforeInitialisationAndTheTimeFollowsTheSteps) {

@@ -116,7 +116,8 @@ TEST(Fmi3Export, CapabilityFlagsFollowTheFmi2OnesAndTheOptions) {
   EXPECT_TRUE(d.coSimulation.providesDirectionalDerivatives);
   EXPECT_TRUE(d.coSimulation.providesAdjointDerivatives);
   EXPECT_EQ(d.coSimulation.maxOutputDerivativeOrder, 1u);
-  EXPECT_FALSE(d.coSimulation.hasEventMode);  // no clock
+  EXPECT_TRUE(d.coSimulation.hasEventMode);  // for direct feedthrough at communication points
+  EXPECT_FALSE(d.coSimulation.mightReturnEarlyFromDoStep);  // no clock, no tick to return early at
 }
 
 TEST(Fmi3Export, AClockTicksWithItsFixedIntervalParameter) {

@@ -189,9 +189,9 @@ TEST(Fmi3Packaging, TheSampledFmusDeclareTheirSamplePeriodAsAFixedPeriodicInputC
     std::vector<const Fmi3VariableInfo*> clocks;
     for (const auto& v : d.variables)
       if (v.element == "Clock") clocks.push_back(&v);
+    EXPECT_TRUE(d.flag("hasEventMode")) << id << ": every FMU has Event Mode (section 4.4), all the more with clocks";
     if (period == nullptr) {
       EXPECT_TRUE(clocks.empty()) << id << " samples nothing";
-      EXPECT_FALSE(d.flag("hasEventMode")) << id;
       continue;
     }
     ASSERT_EQ(clocks.size(), 1u) << id;
@@ -199,7 +199,6 @@ TEST(Fmi3Packaging, TheSampledFmusDeclareTheirSamplePeriodAsAFixedPeriodicInputC
     // Its interval is the sample period's start (section 2.4.7.5.5, intervalDecimal).
     ASSERT_TRUE(clocks[0]->intervalDecimal) << id;
     EXPECT_EQ(*clocks[0]->intervalDecimal, std::stod(*period->start)) << id;
-    EXPECT_TRUE(d.flag("hasEventMode")) << id << ": section 4.4, an FMU with clocks has Event Mode";
   }
 }
 
