@@ -16,7 +16,7 @@ constexpr std::uint16_t kError = bit(Fmi3State::Error);
 
 // Super state FMU State Settable (2.3.1): every state but Intermediate Update Mode.
 constexpr std::uint16_t kSettable = kInstantiated | kConfiguration | kInit | kEvent | kStep | kTerminated | kError;
-// Super state Initialized (2.3.6): Event, Step (and Intermediate Update) Mode.
+// Super state Initialized (2.3.4): Event, Step (and Intermediate Update) Mode.
 constexpr std::uint16_t kInitialized = kEvent | kStep;
 
 std::uint16_t mask(Fmi3Call call) {

@@ -217,7 +217,7 @@ fmi3Status fmi3SetShiftDecimal(fmi3Instance i, const fmi3ValueReference vr[], si
   (void)vr, (void)nvr, (void)shifts;
   FLEXARM_FMI3_FORWARD(i, refuseClockFunction(Fmi3Call::SetShiftDecimal,
                                               "the clocks tick first at the start time: a fixed periodic clock's shift "
-                                              "is not set by the importer (section 2.2.9.1)"));
+                                              "is not set by the importer (section 2.2.8.2)"));
 }
 fmi3Status fmi3SetShiftFraction(fmi3Instance i, const fmi3ValueReference vr[], size_t nvr, const fmi3UInt64 counters[],
                                 const fmi3UInt64 resolutions[]) {
@@ -254,7 +254,7 @@ fmi3Status fmi3GetVariableDependencies(fmi3Instance i, fmi3ValueReference depend
 }
 fmi3Status fmi3EnterConfigurationMode(fmi3Instance i) {
   FLEXARM_FMI3_FORWARD(i, refuse(Fmi3Call::EnterConfigurationMode,
-                                 "this FMU has no structural parameters (section 2.3.4: it must not be called then)"));
+                                 "this FMU has no structural parameters (section 2.3.6: it must not be called then)"));
 }
 fmi3Status fmi3ExitConfigurationMode(fmi3Instance i) {
   FLEXARM_FMI3_FORWARD(i, refuse(Fmi3Call::ExitConfigurationMode, "this FMU has no structural parameters"));

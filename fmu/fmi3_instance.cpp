@@ -44,7 +44,7 @@ Fmi3Instance::Fmi3Instance(const Fmi3Definition& definition, const Fmi3Instantia
   // The generic instance logs its own fmi2Instantiate line; this layer logs fmi3InstantiateCoSimulation.
   const Serving serving(bridge_, toString(Fmi3Call::InstantiateCoSimulation), true);
   // Status categories start on whatever loggingOn says, as the FMI 2.0 version's and the Reference
-  // FMUs' do: section 2.2.3 asks every non-OK status to give its reason through logMessage.
+  // FMUs' do: section 2.2.4 asks every non-OK status to give its reason through logMessage.
   inner_.reset(Instance::instantiate(definition.fmi2(), a.instanceName, fmi2CoSimulation,
                                      definition.fmi2().guid().c_str(), a.resourcePath != nullptr ? a.resourcePath : "",
                                      &callbacks, a.loggingOn ? fmi2True : fmi2False));
@@ -280,7 +280,7 @@ const md::Fmi3ExportVariable& Fmi3Instance::variableFor(const fmi3ValueReference
   const bool enumeration = v->type == md::Fmi3ExportType::Enumeration;
   if (v->type != type)
     throw refusal("value reference " + std::to_string(vr) + " ('" + v->name + "') is " +
-                  (enumeration ? "an Enumeration, read and set with fmi3GetInt64 and fmi3SetInt64 (section 2.2.6.2)"
+                  (enumeration ? "an Enumeration, read and set with fmi3GetInt64 and fmi3SetInt64 (section 2.2.7.2)"
                                : std::string("a ") + typeName(v->type) + " variable") +
                   ", not " + (type == md::Fmi3ExportType::Enumeration ? "an Int64 or Enumeration" : typeName(type)));
   return *v;
@@ -304,7 +304,7 @@ void Fmi3Instance::expand(Fmi3Call call, const fmi3ValueReference vr[], size_t n
       references_.push_back(definition_.fmi2Reference(e));
     }
   }
-  // Section 2.2.6.2: nValues is the number of values of all the variables together (arrays serialised).
+  // Section 2.2.7.2: nValues is the number of values of all the variables together (arrays serialised).
   if (elements_.size() != nValues)
     throw refusal("nValues = " + std::to_string(nValues) + ", but the " + std::to_string(nvr) +
                   " value references hold " + std::to_string(elements_.size()) + " values");
@@ -397,7 +397,7 @@ fmi3Status Fmi3Instance::getInt32(const fmi3ValueReference vr[], size_t nvr, fmi
 
 fmi3Status Fmi3Instance::getInt64(const fmi3ValueReference vr[], size_t nvr, fmi3Int64 values[], size_t nValues) noexcept {
   return run(Fmi3Call::GetInt64, false, [&] {
-    // The project's Int64 values are its Enumerations (section 2.2.6.2), stored as 32-bit integers.
+    // The project's Int64 values are its Enumerations (section 2.2.7.2), stored as 32-bit integers.
     expand(Fmi3Call::GetInt64, vr, nvr, md::Fmi3ExportType::Enumeration, nValues, values);
     integers_.resize(elements_.size());
     if (state_ == Fmi3State::Instantiated) {
@@ -440,7 +440,7 @@ fmi3Status Fmi3Instance::getString(const fmi3ValueReference vr[], size_t nvr, fm
   return run(Fmi3Call::GetString, false, [&] {
     expand(Fmi3Call::GetString, vr, nvr, md::Fmi3ExportType::String, nValues, values);
     if (state_ == Fmi3State::Instantiated) {
-      // The pointers stay valid until the value changes (section 2.2.6.2).
+      // The pointers stay valid until the value changes (section 2.2.7.2).
       for (std::size_t k = 0; k < elements_.size(); ++k) values[k] = inner_->slave().getString(elements_[k]).c_str();
       return fmi3OK;
     }

@@ -14,7 +14,7 @@
 // (bad argument, a call the state machine forbids) returns fmi3Error and changes nothing; a failure
 // while the instance was changing leaves it in Error (only free, reset, set a saved FMU state, or
 // read values for debugging). A step the solver cannot finish returns fmi3Discard with the
-// instance as before the call (section 2.2.3), so that it may be retried with a smaller step.
+// instance as before the call (section 2.2.4), so that it may be retried with a smaller step.
 #include <cstdint>
 #include <memory>
 #include <optional>

@@ -1,5 +1,5 @@
 // The clocks of an FMI 3.0 instance: the sampled FMUs' time-based periodic input clocks (FMI 3.0
-// section 2.2.9.1, intervalVariability fixed), each ticking at t_start + k T, T being the value of
+// section 2.2.8.2, intervalVariability fixed), each ticking at t_start + k T, T being the value of
 // the parameter that holds its interval (the sample period), the instants at which the slave
 // samples (model/sample_clock.hpp, whose tolerance they share).
 //
@@ -51,7 +51,7 @@ Fmi3Instance::StepPlan Fmi3Instance::planStep(double t, double h) const {
     if (due && !ticks_[c].activated)
       throw refusal("'" + clocks[c]->name + "' ticks at t = " + shortestNumber(inner_->time()) +
                     " s and was not activated: with eventModeUsed the importer activates an input clock at each of "
-                    "its ticks with fmi3SetClock in Event Mode (section 2.2.9.1)");
+                    "its ticks with fmi3SetClock in Event Mode (section 2.2.8.2)");
     model::SampleClock ticks(startTime_, clockInterval(*clocks[c]));
     const std::int64_t nextIndex = due ? *due + 1 : ticks_[c].next;
     const double next = ticks.instant(nextIndex);
@@ -87,7 +87,7 @@ fmi3Status Fmi3Instance::getClock(const fmi3ValueReference vr[], size_t nvr, fmi
     if (nvr == 0) return fmi3OK;
     const std::size_t c = clockIndex(vr[0], Fmi3Call::GetClock);
     throw refusal("'" + definition_.clocks()[c]->name +
-                  "' is an input clock: the importer activates it; fmi3GetClock is for output clocks (section 2.2.9.1)");
+                  "' is an input clock: the importer activates it; fmi3GetClock is for output clocks (section 2.2.8.2)");
   });
 }
 
@@ -127,7 +127,7 @@ fmi3Status Fmi3Instance::getIntervalDecimal(const fmi3ValueReference vr[], size_
     for (size_t i = 0; i < nvr; ++i) {
       const std::size_t c = clockIndex(vr[i], Fmi3Call::GetIntervalDecimal);
       intervals[i] = clockInterval(*definition_.clocks()[c]);
-      // Section 2.2.9.4: Changed the first time and after a change, Unchanged otherwise.
+      // Section 2.2.8.4: Changed the first time and after a change, Unchanged otherwise.
       std::optional<double>& reported = ticks_[c].reportedInterval;
       qualifiers[i] = reported && *reported == intervals[i] ? fmi3IntervalUnchanged : fmi3IntervalChanged;
       reported = intervals[i];
@@ -157,7 +157,7 @@ fmi3Status Fmi3Instance::setIntervalDecimal(const fmi3ValueReference vr[], size_
   return run(Fmi3Call::SetIntervalDecimal, false, [&] {
     if (nvr > 0 && (vr == nullptr || intervals == nullptr)) throw refusal("valueReferences[] or intervals[] is NULL");
     if (state_ != Fmi3State::InitializationMode)
-      throw refusal("a fixed clock's interval is set in Initialization Mode only (section 2.2.9.1, fixed periodic clock)");
+      throw refusal("a fixed clock's interval is set in Initialization Mode only (section 2.2.8.2, fixed periodic clock)");
     references_.clear();
     for (size_t i = 0; i < nvr; ++i) {
       const md::Fmi3ExportVariable& clock = *definition_.clocks()[clockIndex(vr[i], Fmi3Call::SetIntervalDecimal)];

@@ -1,4 +1,4 @@
-// The derivatives of an FMI 3.0 instance: directional and adjoint derivatives (section 2.2.11)
+// The derivatives of an FMI 3.0 instance: directional and adjoint derivatives (section 2.2.12)
 // from the slave's partial derivatives, through the generic instance (which checks the knowns and
 // unknowns as FMI 2.0's fmi2GetDirectionalDerivative does), and the time derivatives of continuous
 // outputs (section 4.1.2, fmi3GetOutputDerivatives) from Slave::outputDerivative.
@@ -14,7 +14,7 @@ fmi3Status Fmi3Instance::getDirectionalDerivative(const fmi3ValueReference unkno
   return run(Fmi3Call::GetDirectionalDerivative, false, [&] {
     if (!definition_.description().coSimulation.providesDirectionalDerivatives)
       throw Error(ErrorCode::Unsupported, "not provided by this FMU (providesDirectionalDerivatives = false)");
-    // Section 2.2.11: seed has one value per element of the knowns, sensitivity per element of the unknowns.
+    // Section 2.2.12: seed has one value per element of the knowns, sensitivity per element of the unknowns.
     expand(Fmi3Call::GetDirectionalDerivative, knowns, nKnowns, md::Fmi3ExportType::Float64, nSeed, seed);
     if (references_.size() != elements_.size()) throw refusal("'time' is not among the knowns of any unknown");
     knownReferences_ = references_;
@@ -33,7 +33,7 @@ fmi3Status Fmi3Instance::getAdjointDerivative(const fmi3ValueReference unknowns[
   return run(Fmi3Call::GetAdjointDerivative, true, [&] {
     if (!definition_.description().coSimulation.providesAdjointDerivatives)
       throw Error(ErrorCode::Unsupported, "not provided by this FMU (providesAdjointDerivatives = false)");
-    // Section 2.2.11.2: sensitivity^T = seed^T J, seed over the unknowns, sensitivity over the knowns.
+    // Section 2.2.12.2: sensitivity^T = seed^T J, seed over the unknowns, sensitivity over the knowns.
     expand(Fmi3Call::GetAdjointDerivative, knowns, nKnowns, md::Fmi3ExportType::Float64, nSensitivity, sensitivity);
     if (references_.size() != elements_.size()) throw refusal("'time' is not among the knowns of any unknown");
     knownReferences_ = references_;

@@ -1,4 +1,4 @@
-// The FMU states of an FMI 3.0 instance (section 2.2.6.4): the generic instance's state (its
+// The FMU states of an FMI 3.0 instance (section 2.2.7.4): the generic instance's state (its
 // variables, time, experiment and slave, fmu/instance.cpp) and this layer's own part (Event or Step
 // Mode, the clocks' ticks, the discrete outputs held in Step Mode). Serialised as
 //   frameState(instantiationToken, u32 layout version | generic state bytes | this layer's bytes)
@@ -126,7 +126,7 @@ fmi3Status Fmi3Instance::getFmuState(fmi3FMUState* state) noexcept {
     Fmi3SavedState* existing = *state != nullptr ? ownedState(*state) : nullptr;
     std::vector<std::uint8_t> extras = captureExtras();
     if (existing != nullptr) {
-      // Section 2.2.6.4: a non-NULL *FMUState is a previous state of ours, to be overwritten.
+      // Section 2.2.7.4: a non-NULL *FMUState is a previous state of ours, to be overwritten.
       const fmi3Status status = fromInner(inner_->getFmuState(&existing->inner));
       if (status != fmi3OK) return status;
       existing->extras = std::move(extras);

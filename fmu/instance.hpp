@@ -89,7 +89,7 @@ class Instance {
   const Slave& slave() const { return *slave_; }
   double time() const { return time_; }
   // After fmi2Discard (StepFailed) the slave holds the state at the step's start: FMI 3.0 leaves
-  // the instance "in the same state as before the call" (section 2.2.3, fmi3Discard), so that a
+  // the instance "in the same state as before the call" (section 2.2.4, fmi3Discard), so that a
   // step may be retried, which FMI 2.0's StepFailed does not allow.
   void resumeAfterDiscard() {
     if (state_ == CallState::StepFailed) state_ = CallState::StepComplete;

@@ -15,7 +15,7 @@ namespace flexarm::md {
 
 namespace {
 
-[[noreturn]] void reject(const std::string& variableName, const std::string& problem) {
+[[noreturn]] void rejectFmi3Variable(const std::string& variableName, const std::string& problem) {
   throw Error(ErrorCode::InvalidArgument, "FMI 3.0 description: variable '" + variableName + "': " + problem);
 }
 
@@ -57,10 +57,10 @@ std::uint32_t exportReference(const ScalarVariable& v) {
     default: block = kFmi3StringBlock; break;
   }
   if (v.valueReference >= kFmi3IntegerBlock)
-    reject(v.name, "its value reference " + std::to_string(v.valueReference) +
+    rejectFmi3Variable(v.name, "its value reference " + std::to_string(v.valueReference) +
                        " does not fit the FMI 3.0 blocks of 1000 (fmi3_export.hpp)");
   if (block == 0 && v.valueReference == kFmi3TimeReference)
-    reject(v.name, "Real value reference 0 is the FMI 3.0 independent variable 'time'");
+    rejectFmi3Variable(v.name, "Real value reference 0 is the FMI 3.0 independent variable 'time'");
   return block + v.valueReference;
 }
 
@@ -128,15 +128,15 @@ std::map<std::string, std::vector<std::size_t>> families(const ModelDescription&
   }
   std::map<std::string, std::vector<std::size_t>> result;
   for (const auto& [base, byIndex] : found) {
-    if (scalars.count(base) != 0) reject(base, "is both a scalar and the name of the family " + base + "[k]");
+    if (scalars.count(base) != 0) rejectFmi3Variable(base, "is both a scalar and the name of the family " + base + "[k]");
     std::vector<std::size_t> elements;
     std::uint64_t expected = 1;
     for (const auto& [index, position] : byIndex) {
       if (index != expected)
-        reject(base + "[" + std::to_string(expected) + "]", "is missing: the family " + base + "[k] must run from 1");
+        rejectFmi3Variable(base + "[" + std::to_string(expected) + "]", "is missing: the family " + base + "[k] must run from 1");
       const ScalarVariable& first = fmi2.modelVariables[byIndex.begin()->second];
       if (!sameDeclaration(first, fmi2.modelVariables[position]))
-        reject(fmi2.modelVariables[position].name,
+        rejectFmi3Variable(fmi2.modelVariables[position].name,
                "cannot share one array declaration with " + first.name +
                    " (type, causality, variability, initial, unit, display unit, declared type and range must agree)");
       elements.push_back(position);
@@ -160,13 +160,13 @@ Fmi3ExportVariable timeVariable() {
 
 Fmi3ExportVariable clockVariable(const ModelDescription& fmi2, const Fmi3ClockDeclaration& c, std::uint32_t k) {
   const std::optional<std::uint32_t> index = fmi2.indexOf(c.intervalVariable);
-  if (!index) reject(c.name, "its interval variable '" + c.intervalVariable + "' is not declared");
+  if (!index) rejectFmi3Variable(c.name, "its interval variable '" + c.intervalVariable + "' is not declared");
   const ScalarVariable& interval = fmi2.variableAt(*index);
   if (interval.type != VariableType::Real || interval.causality != Causality::Parameter ||
       interval.variability != Variability::Fixed || !interval.start)
-    reject(c.name, "its interval variable '" + c.intervalVariable + "' must be a fixed Real parameter with a start value");
+    rejectFmi3Variable(c.name, "its interval variable '" + c.intervalVariable + "' must be a fixed Real parameter with a start value");
   const std::optional<double> start = parseDouble(*interval.start);
-  if (!start || !(*start > 0.0)) reject(c.name, "the start value of '" + c.intervalVariable + "' must be > 0");
+  if (!start || !(*start > 0.0)) rejectFmi3Variable(c.name, "the start value of '" + c.intervalVariable + "' must be > 0");
   Fmi3ExportVariable x;
   x.name = c.name;
   x.valueReference = kFmi3ClockBlock + k;
@@ -179,7 +179,7 @@ Fmi3ExportVariable clockVariable(const ModelDescription& fmi2, const Fmi3ClockDe
   return x;
 }
 
-bool isInitialUnknown(const ScalarVariable& v) {
+bool isFmi3InitialUnknown(const ScalarVariable& v) {
   if (v.causality == Causality::CalculatedParameter) return true;
   const Initial initial = effectiveInitial(v);
   return v.causality == Causality::Output && (initial == Initial::Approx || initial == Initial::Calculated);
@@ -238,7 +238,7 @@ Fmi3Export exportFmi3(const ModelDescription& fmi2, const std::vector<VariableDe
   d.coSimulation.maxOutputDerivativeOrder = options.maxOutputDerivativeOrder;
   // Every FMU supports Event Mode (section 4.4, hasEventMode): there an importer sets inputs and
   // reads the outputs that follow them at a communication point, the direct feedthrough that Step
-  // Mode has not (section 4.1), and an FMU with clocks needs it. A step returns early at a tick.
+  // Mode has not (section 4), and an FMU with clocks needs it. A step returns early at a tick.
   d.coSimulation.hasEventMode = true;
   d.coSimulation.mightReturnEarlyFromDoStep = !options.clocks.empty();
   d.units = fmi2.units;
@@ -271,17 +271,17 @@ Fmi3Export exportFmi3(const ModelDescription& fmi2, const std::vector<VariableDe
     if (v.elements.empty()) continue;
     const ScalarVariable& first = fmi2.modelVariables[v.elements.front()];
     const bool output = v.causality == Causality::Output;
-    if (!output && !isInitialUnknown(first)) continue;
+    if (!output && !isFmi3InitialUnknown(first)) continue;
     std::set<std::uint32_t> dependencies;
     for (const std::size_t e : v.elements)
       for (const std::string& name : declarations[e].dependsOn) {
         const std::optional<std::uint32_t> index = fmi2.indexOf(name);
-        if (!index) reject(declarations[e].name, "dependsOn names '" + name + "', which is not declared");
+        if (!index) rejectFmi3Variable(declarations[e].name, "dependsOn names '" + name + "', which is not declared");
         dependencies.insert(owner[*index - 1]);
       }
     Fmi3ExportUnknown unknown{v.valueReference, std::vector<std::uint32_t>(dependencies.begin(), dependencies.end())};
     if (output) d.outputs.push_back(unknown);
-    if (isInitialUnknown(first)) d.initialUnknowns.push_back(unknown);
+    if (isFmi3InitialUnknown(first)) d.initialUnknowns.push_back(unknown);
   }
   d.instantiationToken = guidOfText(fmi3CanonicalText(fmi2, d));
   return d;

@@ -4,18 +4,18 @@
 // FMU cannot disagree: the same variables, units, ranges, start values and dependencies, with
 //   - every family x[1] .. x[n] of scalars that agree in type, causality, variability, initial,
 //     unit, display unit, declared type and range as one array x with <Dimension start="n"/>
-//     (section 2.4.7.2; the elements in row-major order, 2.2.6.1) at the place of x[1];
+//     (section 2.4.7.2; the elements in row-major order, 2.2.7.1) at the place of x[1];
 //   - value references unique over all types (2.4.7.4, valueReference): a Float64 keeps its FMI 2.0
 //     Real value reference, Int32 and Enumeration are 1000 + the Integer one, Boolean 2000 + the
 //     Boolean one, String 3000 + the String one, the k-th clock 4000 + k and the independent
 //     variable `time` 0; an array takes its first element's;
 //   - `time`, the one independent variable (2.4.7.4, causality: "exactly one variable of an FMU
 //     must be defined as independent"; its unit is then implicitly s);
-//   - the FMU's sampling as time-based periodic input clocks (2.2.9.1), intervalVariability fixed:
+//   - the FMU's sampling as time-based periodic input clocks (2.2.8.2), intervalVariability fixed:
 //     the interval is the value of a fixed parameter (the sample period), intervalDecimal its start
 //     value, which fmi3SetIntervalDecimal may change in Initialization Mode;
 //   - Event Mode for every FMU (hasEventMode: the standard's place for direct feedthrough at a
-//     communication point, section 4.1; and required with clocks, 4.4);
+//     communication point, section 4; and required with clocks, 4.4);
 //   - Outputs and InitialUnknowns (2.4.8) with dependencies as value references. FMI 3.0 counts
 //     parameters among the knowns of Outputs at communication points (2.4.8, dependencies), where
 //     FMI 2.0 does not: an output's dependencies are every variable its dependsOn names, in both

@@ -7,9 +7,9 @@ namespace flexarm::md {
 
 namespace {
 
-using Writer = xml::TextWriter;
+using Fmi3TextWriter = xml::TextWriter;
 
-void writeRoot(Writer& w, const Fmi3Export& d) {
+void writeFmi3Root(Fmi3TextWriter& w, const Fmi3Export& d) {
   w.start("fmiModelDescription");
   w.text("fmiVersion", "3.0");
   w.text("modelName", d.modelName);
@@ -24,7 +24,7 @@ void writeRoot(Writer& w, const Fmi3Export& d) {
 }
 
 // Section 4.4 and the common attributes of 2.4.2; flags at their default (false) are left out.
-void writeCoSimulation(Writer& w, const Fmi3ExportCoSimulation& cs) {
+void writeFmi3CoSimulation(Fmi3TextWriter& w, const Fmi3ExportCoSimulation& cs) {
   w.start("CoSimulation");
   w.text("modelIdentifier", cs.modelIdentifier);
   w.trueOnly("needsExecutionTool", cs.needsExecutionTool);
@@ -40,7 +40,7 @@ void writeCoSimulation(Writer& w, const Fmi3ExportCoSimulation& cs) {
   w.end();
 }
 
-void writeUnits(Writer& w, const std::vector<Unit>& units) {
+void writeFmi3Units(Fmi3TextWriter& w, const std::vector<Unit>& units) {
   if (units.empty()) return;
   w.start("UnitDefinitions");
   for (const Unit& unit : units) {
@@ -70,8 +70,8 @@ void writeUnits(Writer& w, const std::vector<Unit>& units) {
   w.end();
 }
 
-// Section 2.4.5: one element per type, named <Type>Type (Float64Type, Int32Type, EnumerationType, ...).
-void writeTypes(Writer& w, const std::vector<SimpleType>& types) {
+// Section 2.4.4: one element per type, named <Type>Type (Float64Type, Int32Type, EnumerationType, ...).
+void writeFmi3Types(Fmi3TextWriter& w, const std::vector<SimpleType>& types) {
   if (types.empty()) return;
   w.start("TypeDefinitions");
   for (const SimpleType& t : types) {
@@ -115,7 +115,7 @@ void writeTypes(Writer& w, const std::vector<SimpleType>& types) {
   w.end();
 }
 
-void writeLogCategories(Writer& w, const std::vector<LogCategory>& categories) {
+void writeFmi3LogCategories(Fmi3TextWriter& w, const std::vector<LogCategory>& categories) {
   if (categories.empty()) return;
   w.start("LogCategories");
   for (const LogCategory& category : categories) {
@@ -128,7 +128,7 @@ void writeLogCategories(Writer& w, const std::vector<LogCategory>& categories) {
   w.end();
 }
 
-void writeDefaultExperiment(Writer& w, const DefaultExperiment& e) {
+void writeFmi3DefaultExperiment(Fmi3TextWriter& w, const DefaultExperiment& e) {
   if (e.empty()) return;
   w.at("DefaultExperiment");
   w.start("DefaultExperiment");
@@ -139,14 +139,14 @@ void writeDefaultExperiment(Writer& w, const DefaultExperiment& e) {
   w.end();
 }
 
-std::string joined(const std::vector<std::string>& items) {
+std::string joinedFmi3(const std::vector<std::string>& items) {
   std::string text;
   for (const std::string& item : items) text += (text.empty() ? "" : " ") + item;
   return text;
 }
 
 // Section 2.4.7: attributes in the schema's order of attribute groups (any order is valid XML).
-void writeVariable(Writer& w, const Fmi3ExportVariable& v) {
+void writeFmi3Variable(Fmi3TextWriter& w, const Fmi3ExportVariable& v) {
   w.at("variable '" + v.name + "'");
   const std::string element(toString(v.type));
   w.start(element.c_str());
@@ -177,7 +177,7 @@ void writeVariable(Writer& w, const Fmi3ExportVariable& v) {
       break;
   }
   // String start values are <Start value=".."/> children; every other type's a list attribute.
-  if (!v.start.empty() && v.type != Fmi3ExportType::String) w.text("start", joined(v.start));
+  if (!v.start.empty() && v.type != Fmi3ExportType::String) w.text("start", joinedFmi3(v.start));
   if (v.extent) {
     w.start("Dimension");
     w.integer("start", *v.extent);
@@ -192,19 +192,19 @@ void writeVariable(Writer& w, const Fmi3ExportVariable& v) {
   w.end();
 }
 
-std::string joined(const std::vector<std::uint32_t>& references) {
+std::string joinedFmi3(const std::vector<std::uint32_t>& references) {
   std::string text;
   for (const std::uint32_t r : references) text += (text.empty() ? "" : " ") + std::to_string(r);
   return text;
 }
 
-void writeUnknowns(Writer& w, const char* element, const std::vector<Fmi3ExportUnknown>& unknowns) {
+void writeFmi3Unknowns(Fmi3TextWriter& w, const char* element, const std::vector<Fmi3ExportUnknown>& unknowns) {
   w.at(std::string("ModelStructure/") + element);
   for (const Fmi3ExportUnknown& u : unknowns) {
     w.start(element);
     w.integer("valueReference", u.valueReference);
-    w.text("dependencies", joined(u.dependencies));
-    w.text("dependenciesKind", joined(std::vector<std::string>(u.dependencies.size(), "dependent")));
+    w.text("dependencies", joinedFmi3(u.dependencies));
+    w.text("dependenciesKind", joinedFmi3(std::vector<std::string>(u.dependencies.size(), "dependent")));
     w.end();
   }
 }
@@ -213,19 +213,19 @@ void writeUnknowns(Writer& w, const char* element, const std::vector<Fmi3ExportU
 
 std::string writeFmi3ModelDescriptionXml(const Fmi3Export& d) {
   xml::initialiseLibxml2();
-  Writer w;
-  writeRoot(w, d);
-  writeCoSimulation(w, d.coSimulation);
-  writeUnits(w, d.units);
-  writeTypes(w, d.typeDefinitions);
-  writeLogCategories(w, d.logCategories);
-  writeDefaultExperiment(w, d.defaultExperiment);
+  Fmi3TextWriter w;
+  writeFmi3Root(w, d);
+  writeFmi3CoSimulation(w, d.coSimulation);
+  writeFmi3Units(w, d.units);
+  writeFmi3Types(w, d.typeDefinitions);
+  writeFmi3LogCategories(w, d.logCategories);
+  writeFmi3DefaultExperiment(w, d.defaultExperiment);
   w.start("ModelVariables");
-  for (const Fmi3ExportVariable& v : d.variables) writeVariable(w, v);
+  for (const Fmi3ExportVariable& v : d.variables) writeFmi3Variable(w, v);
   w.end();
   w.start("ModelStructure");
-  writeUnknowns(w, "Output", d.outputs);
-  writeUnknowns(w, "InitialUnknown", d.initialUnknowns);
+  writeFmi3Unknowns(w, "Output", d.outputs);
+  writeFmi3Unknowns(w, "InitialUnknown", d.initialUnknowns);
   w.end();
   w.end();
   return w.finish();

@@ -9,7 +9,7 @@
 #               qemu-user (it installs the mingw-w64 and aarch64 toolchains, wine64, qemu-user,
 #               Debian's arm64 libxml2/libzip, and a deb-src line for SUNDIALS' source package),
 #   --sanitize  builds with clang, AddressSanitizer, UndefinedBehaviorSanitizer and libFuzzer
-#               coverage in build-sanitize/, runs the FMI API fuzzing of every FMU under the
+#               coverage in build-sanitize/, runs the FMI 2.0 and 3.0 API fuzzing of every FMU under the
 #               sanitizers, then each libFuzzer target for --fuzz-seconds (default 30) from its
 #               seed corpus; a crash fails and its input is left in build-sanitize/fuzz/.
 #               --scope parsers: only the modelDescription and .ssd parsers' fuzz targets.
@@ -110,7 +110,8 @@ if [ "$mode" = sanitize ]; then
     -DFLEXARM_BUILD_BENCHMARKS=OFF "-DFLEXARM_TEST_FOLDERS=robustness;fuzz" >/dev/null
   export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
   if [ "$scope" = all ]; then
-    cmake --build "$build" -j "$jobs" --target fmu_api_fuzz_test fuzz_model_description fuzz_ssd_reader fuzz_fmu_state
+    cmake --build "$build" -j "$jobs" --target fmu_api_fuzz_test fmi3_api_fuzz_test fuzz_model_description \
+      fuzz_ssd_reader fuzz_fmu_state
     (cd "$build" && ctest -j "$jobs" --output-on-failure --timeout 900)
     "$root/tests/fuzz/run_fuzzers.sh" "$build/tests/fuzz" "$root/tests/fuzz" "$fuzz_seconds" "$build/fuzz" \
       model_description ssd_reader fmu_state

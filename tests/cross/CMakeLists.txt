@@ -6,6 +6,8 @@
 #                                  scenarios with their own platform's binaries
 #   fmu_binaries_test              every win64 (Wine) and ARM (qemu-user) binary, driven alone by
 #                                  drive/fmu_drive.c, gives the linux64 binary's outputs to 1e-12
+#   cross_exports_fmi3_<platform>_<id>, fmi3_binaries_test  the same for the FMI 3.0 binaries
+#                                  (x86_64-windows, aarch64-linux), with drive/fmu3_drive.c
 if(NOT FLEXARM_CROSS)
   return()
 endif()
@@ -21,6 +23,13 @@ foreach(platform ${platforms})
                      ${FLEXARM_FMU_STAGING_DIR}/${id}/binaries/${folder}/${id}${suffix}
                      ${CMAKE_CURRENT_SOURCE_DIR}/fmi2_co_simulation_functions.txt)
     set_tests_properties(cross_exports_${platform}_${id} PROPERTIES LABELS cross TIMEOUT 60)
+    # The FMI 3.0 binary of the same FMU, in its platform-tuple folder: every fmi3* function.
+    get_property(folder3 GLOBAL PROPERTY FLEXARM_CROSS_${platform}_FMI3_FOLDER)
+    add_test(NAME cross_exports_fmi3_${platform}_${id}
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_exports.sh ${folder3}
+                     ${FLEXARM_FMU_STAGING_DIR}/fmi3/${id}/binaries/${folder3}/${id}${suffix}
+                     ${CMAKE_CURRENT_SOURCE_DIR}/fmi3_functions.txt)
+    set_tests_properties(cross_exports_fmi3_${platform}_${id} PROPERTIES LABELS cross TIMEOUT 60)
   endforeach()
 endforeach()
 
@@ -53,4 +62,21 @@ target_compile_definitions(fmu_binaries_test PRIVATE
 add_dependencies(fmu_binaries_test flexarm_fmu_drive flexarm_cross_aarch64 flexarm_cross_win64)
 foreach(id ${fmu_ids})
   add_dependencies(fmu_binaries_test ${id}_fmu)
+endforeach()
+
+# The FMI 3.0 binaries of every platform, driven alone by drive/fmu3_drive.c.
+flexarm_add_test(fmi3_binaries_test SOURCES fmi3_binaries_test.cpp
+  LIBS flexarm_md_xml flexarm_importer flexarm_fmi3_headers LibXml2::LibXml2 LABELS cross TIMEOUT 600)
+target_compile_definitions(fmi3_binaries_test PRIVATE
+  "FLEXARM_HOST_DRIVE=\"$<TARGET_FILE:flexarm_fmu_drive>\""
+  "FLEXARM_HOST_DRIVE3=\"$<TARGET_FILE:flexarm_fmu3_drive>\""
+  "FLEXARM_FMU_STAGING_DIR=\"${FLEXARM_FMU_STAGING_DIR}\""
+  "FLEXARM_CROSS_TEST_DIR=\"${CMAKE_CURRENT_BINARY_DIR}/drives3\""
+  "FLEXARM_FMU_IDS=\"$<JOIN:${fmu_ids},$<COMMA>>\""
+  "FLEXARM_QEMU_AARCH64=\"${FLEXARM_QEMU_AARCH64}\"" "FLEXARM_WINE64=\"${FLEXARM_WINE64}\""
+  "FLEXARM_AARCH64_DRIVE3=\"${cross_dir}/aarch64/flexarm/tests/cross/drive/flexarm_fmu3_drive\""
+  "FLEXARM_WIN64_DRIVE3=\"${cross_dir}/win64/flexarm/tests/cross/drive/flexarm_fmu3_drive.exe\"")
+add_dependencies(fmi3_binaries_test flexarm_fmu_drive flexarm_fmu3_drive flexarm_cross_aarch64 flexarm_cross_win64)
+foreach(id ${fmu_ids})
+  add_dependencies(fmi3_binaries_test ${id}_fmu ${id}_fmi3_fmu)
 endforeach()

@@ -1,15 +1,17 @@
 #!/usr/bin/env bash
-# check_exports.sh PLATFORM BINARY EXPECTED: a cross-built FMU binary exports exactly the FMI 2.0
-# co-simulation functions listed in EXPECTED (the common and co-simulation functions of sections
-# 2.1 and 4.2, one a line) and needs no shared library but the system's own: libstdc++, libgcc,
-# winpthread and SUNDIALS are linked statically (cmake/flexarm_fmu.cmake).
-#   win64          the DLL's export table (x86_64-w64-mingw32-objdump -p) and its imported DLLs
-#   aarch64-linux  the defined dynamic symbols (aarch64-linux-gnu-readelf --dyn-syms) and NEEDED
+# check_exports.sh PLATFORM BINARY EXPECTED: a cross-built FMU binary exports exactly the functions
+# listed in EXPECTED, one a line (fmi2_co_simulation_functions.txt: the FMI 2.0 common and
+# co-simulation functions of sections 2.1 and 4.2; fmi3_functions.txt: every function of FMI 3.0's
+# fmi3Functions.h, which an FMI 3.0 binary must all define, section 2.5) and needs no shared library
+# but the system's own: libstdc++, libgcc, winpthread and SUNDIALS are linked statically
+# (cmake/flexarm_fmu.cmake).
+#   win64, x86_64-windows  the DLL's export table (x86_64-w64-mingw32-objdump -p) and its imported DLLs
+#   aarch64-linux          the defined dynamic symbols (aarch64-linux-gnu-readelf --dyn-syms) and NEEDED
 set -euo pipefail
 platform=$1 binary=$2 expected=$3
 [ -f "$binary" ] || { echo "FAIL: $binary does not exist"; exit 1; }
 case "$platform" in
-  win64)
+  win64|x86_64-windows)
     dump=$(x86_64-w64-mingw32-objdump -p "$binary")
     # The name table: "[   0] fmi2CancelStep" lines after "[Ordinal/Name Pointer] Table".
     exported=$(sed -n '/\[Ordinal\/Name Pointer\] Table/,/^$/p' <<<"$dump" | sed -n 's/^\s*\[\s*[0-9]*\]\s*\(\S*\)$/\1/p' | sort)
@@ -27,7 +29,7 @@ case "$platform" in
 esac
 status=0
 if ! difference=$(diff <(sort "$expected") <(printf '%s\n' "$exported" | sed '/^$/d')); then
-  echo "FAIL: $binary exports other symbols than the FMI 2.0 co-simulation functions ('<' missing, '>' extra):"
+  echo "FAIL: $binary exports other symbols than the functions of $(basename "$expected") ('<' missing, '>' extra):"
   echo "$difference"
   status=1
 fi
@@ -36,5 +38,5 @@ if [ -n "$unexpected" ]; then
   echo "FAIL: $binary needs shared libraries beyond the system's: $unexpected"
   status=1
 fi
-[ $status -eq 0 ] && echo "ok: $binary exports the $(wc -l <"$expected") FMI 2.0 functions only; needs $(printf '%s ' $needed)"
+[ $status -eq 0 ] && echo "ok: $binary exports the $(wc -l <"$expected") functions of $(basename "$expected") only; needs $(printf '%s ' $needed)"
 exit $status

@@ -1,6 +1,7 @@
 # The FMI layer: unit tests of its pieces, and the packaged FMUs through the importer.
 flexarm_add_test(call_state_test SOURCES call_state_test.cpp LIBS flexarm_fmu_core LABELS fmu)
 flexarm_add_test(state_archive_test SOURCES state_archive_test.cpp LIBS flexarm_fmu_core LABELS fmu)
+flexarm_add_test(fmi3_call_state_test SOURCES fmi3_call_state_test.cpp LIBS flexarm_fmu3_core LABELS fmu)
 
 get_property(fmu_ids GLOBAL PROPERTY FLEXARM_FMUS)
 # forged_fmu_state_test frames its forged states with the FMU layer's own archive code.

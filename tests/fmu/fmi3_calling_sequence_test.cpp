@@ -128,7 +128,7 @@ TEST(Fmi3CallingSequence, BadArgumentsAreRefusedWithTheVariableNamedAndChangeNot
   EXPECT_TRUE(raw.log().contains("nValues = 2, but the 1 value references hold 1 values"));
   EXPECT_EQ(f.SetFloat64(i, &time, 1, &inf, 1), fmi3Error);
   EXPECT_TRUE(raw.log().contains("'time' is the independent variable"));
-  // An Enumeration is an Int64 (section 2.2.6.2); out of its range, and beyond 32 bits.
+  // An Enumeration is an Int64 (section 2.2.7.2); out of its range, and beyond 32 bits.
   const fmi3ValueReference damping = raw.vr("dampingModel");
   const fmi3Int64 seven = 7, huge = fmi3Int64{1} << 40;
   fmi3Int64 model = 0;
@@ -243,7 +243,7 @@ TEST(Fmi3CallingSequence, ADiscardedStepLeavesTheInstanceAsBeforeAndMayBeRetried
   EXPECT_EQ(last, 0.0);
   EXPECT_TRUE(raw.log().contains("fmi3DoStep: step from 0 s discarded")) << raw.log().text();
   EXPECT_EQ(raw.real("hubVelocity"), 0.0);  // the state at the step's start
-  // Section 2.2.3, fmi3Discard: "the FMU is in the same state as before the call": a smaller step
+  // Section 2.2.4, fmi3Discard: "the FMU is in the same state as before the call": a smaller step
   // is not refused by the state machine (FMI 2.0's StepFailed refuses it).
   raw.step(0.0, 1e-6);
   EXPECT_FALSE(raw.log().contains("not allowed in state"));

@@ -1,4 +1,4 @@
-// The sampling clocks of the FMI 3.0 controllers and rig adapter (section 2.2.9.1): a fixed
+// The sampling clocks of the FMI 3.0 controllers and rig adapter (section 2.2.8.2): a fixed
 // periodic input clock whose interval is the sample period. With Event Mode the importer activates
 // it at its ticks; the FMU samples exactly there, so a clocked drive gives the FMI 2.0 version's
 // values at every tick; a step never crosses a tick (early return, or a refusal), a tick is never

@@ -1,4 +1,4 @@
-// Derivatives of the FMI 3.0 plant: directional and adjoint derivatives (section 2.2.11) and the
+// Derivatives of the FMI 3.0 plant: directional and adjoint derivatives (section 2.2.12) and the
 // time derivatives of its continuous outputs (section 4.1.2, fmi3GetOutputDerivatives), each
 // against a second method: the outputs they are the derivatives of (hubAngle' = hubVelocity, ...),
 // finite differences of the trajectory, and the FMI 2.0 version's fmi2GetDirectionalDerivative.

@@ -1,4 +1,4 @@
-// FMU states of the FMI 3.0 FMUs (section 2.2.6.4): a state restores the trajectory bit for bit, in
+// FMU states of the FMI 3.0 FMUs (section 2.2.7.4): a state restores the trajectory bit for bit, in
 // the same instance and, serialised, in another; garbage, a state of another FMU and an FMI 2.0
 // state are refused; fmi3Reset returns to the freshly instantiated instance.
 #include <gtest/gtest.h>

@@ -196,7 +196,7 @@ TEST(Fmi3Packaging, TheSampledFmusDeclareTheirSamplePeriodAsAFixedPeriodicInputC
     }
     ASSERT_EQ(clocks.size(), 1u) << id;
     EXPECT_EQ(clocks[0]->causality, "input") << id;
-    // Its interval is the sample period's start (section 2.4.7.5.5, intervalDecimal).
+    // Its interval is the sample period's start (section 2.4.4, intervalDecimal).
     ASSERT_TRUE(clocks[0]->intervalDecimal) << id;
     EXPECT_EQ(*clocks[0]->intervalDecimal, std::stod(*period->start)) << id;
   }

@@ -27,6 +27,11 @@ function(flexarm_add_robustness_test name)
 endfunction()
 
 flexarm_add_robustness_test(fmu_api_fuzz_test LIBS flexarm_fmu_core TIMEOUT 900)
+# The same for the FMI 3.0 versions (fmi3/<id>.fmu).
+flexarm_add_robustness_test(fmi3_api_fuzz_test LIBS flexarm_fmi3_headers LibXml2::LibXml2 TIMEOUT 900)
+foreach(id ${robustness_fmu_ids})
+  add_dependencies(fmi3_api_fuzz_test ${id}_fmi3_fmu)
+endforeach()
 # The sanitizer build of CI (tools/setup.sh --sanitize) runs the API fuzzing only. Resident memory
 # and threads are measured in the ordinary build: ASan's shadow memory and quarantine make resident
 # memory meaningless, and TSan, not ASan, is the tool for races.
