@@ -26,8 +26,7 @@ const char* yesNo(bool b) { return b ? "yes" : "no"; }
 
 }  // namespace
 
-std::string fmi3DocumentationPage(const Fmi3Definition& definition) {
-  const md::Fmi3Export& d = definition.description();
+std::string fmi3DocumentationPage(const Fmi3Definition& definition, const md::Fmi3Export& d) {
   const md::Fmi3ExportCoSimulation& cs = d.coSimulation;
   std::ostringstream html;
   html << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" << escapeHtml(d.modelName)

@@ -8,6 +8,7 @@
 
 namespace flexarm::fmu {
 
-std::string fmi3DocumentationPage(const Fmi3Definition& definition);
+// description: the definition's, with the generationTool md_gen stamps (common/build_version.hpp).
+std::string fmi3DocumentationPage(const Fmi3Definition& definition, const md::Fmi3Export& description);
 
 }  // namespace flexarm::fmu

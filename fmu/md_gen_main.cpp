@@ -8,6 +8,7 @@
 #include <iostream>
 #include <string>
 
+#include "common/build_version.hpp"
 #include "fmu/documentation.hpp"
 #include "fmu/fmi3_definition.hpp"
 #include "fmu/fmi3_documentation.hpp"
@@ -62,26 +63,33 @@ int main(int argc, char** argv) {
           "usage: md_gen [--out DIR [--schema FMI2_XSD_DIR]] [--fmi3-out DIR [--fmi3-schema FMI3_XSD_DIR]]");
     const auto& definition = flexarm::fmu::thisFmu();
     const std::string& id = definition.modelIdentifier();
-    const auto findings = flexarm::md::checkRules(definition.description(), {.strictUniqueValueReferences = true});
+    // The files name the version and commit they were built from; the binary does not carry it,
+    // and neither the GUID nor the instantiationToken hashes it (modelDescription/guid.cpp,
+    // fmi3_export.cpp), so the files and the binary agree across commits.
+    flexarm::md::ModelDescription description = definition.description();
+    description.generationTool = std::string("flexarm ") + flexarm::buildVersion();
+    const auto findings = flexarm::md::checkRules(description, {.strictUniqueValueReferences = true});
     if (!flexarm::md::passes(findings)) {
       std::cerr << "md_gen: " << id << " breaks FMI 2.0 rules:\n" << flexarm::md::formatFindings(findings);
       return 1;
     }
     if (!out.empty()) {
-      const std::string xml = flexarm::md::writeModelDescriptionXml(definition.description());
+      const std::string xml = flexarm::md::writeModelDescriptionXml(description);
       if (!passesSchema(id, xml, schema, "fmi2ModelDescription.xsd", "FMI 2.0", flexarm::md::validateAgainstSchema))
         return 1;
       writeFile(out / "modelDescription.xml", xml);
-      writeFile(out / "documentation" / "index.html", flexarm::fmu::documentationPage(definition));
+      writeFile(out / "documentation" / "index.html", flexarm::fmu::documentationPage(definition, description));
     }
     if (!out3.empty()) {
       // The same derivation the FMI 3.0 binary makes at instantiation: the same instantiationToken.
       const flexarm::fmu::Fmi3Definition fmi3(definition);
-      const std::string xml = flexarm::md::writeFmi3ModelDescriptionXml(fmi3.description());
+      flexarm::md::Fmi3Export description3 = fmi3.description();
+      description3.generationTool = description.generationTool;
+      const std::string xml = flexarm::md::writeFmi3ModelDescriptionXml(description3);
       if (!passesSchema(id, xml, schema3, "fmi3ModelDescription.xsd", "FMI 3.0", flexarm::md::validateAgainstFmi3Schema))
         return 1;
       writeFile(out3 / "modelDescription.xml", xml);
-      writeFile(out3 / "documentation" / "index.html", flexarm::fmu::fmi3DocumentationPage(fmi3));
+      writeFile(out3 / "documentation" / "index.html", flexarm::fmu::fmi3DocumentationPage(fmi3, description3));
     }
     return 0;
   } catch (const std::exception& e) {

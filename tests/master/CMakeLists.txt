@@ -49,11 +49,28 @@ flexarm_add_master_test(progress_bar_test)
 flexarm_add_master_test(interrupt_test)
 flexarm_add_master_test(fmu_info_test FMUS)
 flexarm_add_master_test(zip_writer_test)
+flexarm_add_master_test(package_annotations_test)
+target_compile_definitions(package_annotations_test PRIVATE "FLEXARM_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 flexarm_add_master_test(pack_test FMUS)
+target_compile_definitions(pack_test PRIVATE "FLEXARM_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
+add_dependencies(pack_test flexarm_scenario_packages)  # the scenarios' FMUs, next to the copies
 flexarm_add_master_test(cli_test)
 flexarm_add_master_test(flexarm_executable_test FMUS EXECUTABLE LIBS flexarm_model
   SOURCES ${PROJECT_SOURCE_DIR}/tests/tools/zip_builder.cpp)
 add_dependencies(flexarm_executable_test flexarm_scenario_packages)  # runs the shipped .ssp
+
+# SSP 1.0 constructs other tools write (nested systems, mappings, units, transformations,
+# dictionaries), from the hand-written systems of tests/data/ssp; the Feedthrough Reference FMU
+# where ../shared has it.
+flexarm_add_master_test(ssp_constructs_test FMUS SOURCES ${PROJECT_SOURCE_DIR}/tests/tools/zip_builder.cpp)
+target_compile_definitions(ssp_constructs_test PRIVATE
+  "FLEXARM_TEST_DATA_SOURCE_DIR=\"${FLEXARM_TEST_DATA_SOURCE_DIR}\""
+  "FLEXARM_REFERENCE_FMU_DIR=\"${PROJECT_SOURCE_DIR}/../shared/reference-fmus/2.0\"")
+
+# A packed scenario run by OpenModelica's OMSimulator, where it is installed (FLEXARM_OMSIMULATOR
+# or PATH; skipped otherwise).
+flexarm_add_master_test(omsimulator_test FMUS EXECUTABLE)
+add_dependencies(omsimulator_test flexarm_scenario_packages)
 
 # The Modelica Association's Reference FMUs, run where they are (../shared/reference-fmus/2.0; the
 # tests skip with a message when the folder is absent).
@@ -71,3 +88,9 @@ endforeach()
 # The two-link scenarios against the two-link libraries run directly.
 flexarm_add_master_test(two_link_scenarios_test FMUS LIBS flexarm_two_link_control)
 add_dependencies(two_link_scenarios_test TwoLinkArm_fmu TwoLinkComputedTorque_fmu TwoLinkLqr_fmu)
+
+# The Reference FMUs 3.0 (../shared/reference-fmus/3.0), beside the 2.0 ones in mixed systems.
+flexarm_add_master_test(reference_fmus3_test EXECUTABLE SOURCES ${PROJECT_SOURCE_DIR}/tests/tools/zip_builder.cpp)
+target_compile_definitions(reference_fmus3_test PRIVATE
+  "FLEXARM_REFERENCE_FMU3_DIR=\"${PROJECT_SOURCE_DIR}/../shared/reference-fmus/3.0\""
+  "FLEXARM_REFERENCE_FMU_DIR=\"${PROJECT_SOURCE_DIR}/../shared/reference-fmus/2.0\"")

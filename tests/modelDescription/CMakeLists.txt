@@ -17,6 +17,7 @@ endforeach()
 set(md_xml_tests
   writer_test
   parser_test
+  fmi3_parser_test
   xsd_check_test
   fmi3_writer_test)
 foreach(t ${md_xml_tests})

@@ -40,6 +40,7 @@ endif()
 
 # ---- tools/importer ----
 flexarm_add_tools_test(temporary_folder_test SOURCES temporary_folder_test.cpp LIBS flexarm_importer)
+flexarm_add_tools_test(program_path_test SOURCES program_path_test.cpp LIBS flexarm_importer)
 flexarm_add_tools_test(archive_entry_name_test
   SOURCES archive_entry_name_test.cpp LIBS flexarm_importer)
 flexarm_add_tools_test(archive_test SOURCES archive_test.cpp zip_builder.cpp LIBS flexarm_importer)
@@ -53,6 +54,7 @@ flexarm_add_tools_test(fmi2_logger_test SOURCES fmi2_logger_test.cpp LIBS flexar
 flexarm_add_tools_test(resource_uri_test SOURCES resource_uri_test.cpp LIBS flexarm_importer)
 flexarm_add_tools_test(fmi2_instance_test
   SOURCES fmi2_instance_test.cpp LIBS flexarm_importer Threads::Threads NEEDS_FMUS)
+flexarm_add_tools_test(fmi3_scalar_view_test SOURCES fmi3_scalar_view_test.cpp LIBS flexarm_importer)
 flexarm_add_tools_test(fmu_package_test
   SOURCES fmu_package_test.cpp zip_builder.cpp LIBS flexarm_importer NEEDS_FMUS)
 
@@ -64,4 +66,13 @@ flexarm_add_tools_test(ssv_reader_test SOURCES ssv_reader_test.cpp LIBS flexarm_
 flexarm_add_tools_test(ssd_reader_test SOURCES ssd_reader_test.cpp LIBS flexarm_ssp flexarm_importer)
 flexarm_add_tools_test(source_rewrite_test SOURCES source_rewrite_test.cpp LIBS flexarm_ssp flexarm_importer)
 flexarm_add_tools_test(ssd_validation_test SOURCES ssd_validation_test.cpp LIBS flexarm_ssp)
+flexarm_add_tools_test(flatten_test SOURCES flatten_test.cpp LIBS flexarm_ssp)
+flexarm_add_tools_test(common_content_reader_test SOURCES common_content_reader_test.cpp LIBS flexarm_ssp)
+flexarm_add_tools_test(ssm_reader_test SOURCES ssm_reader_test.cpp LIBS flexarm_ssp flexarm_importer)
+flexarm_add_tools_test(ssb_reader_test SOURCES ssb_reader_test.cpp LIBS flexarm_ssp flexarm_importer)
+flexarm_add_tools_test(parameter_mapping_test SOURCES parameter_mapping_test.cpp LIBS flexarm_ssp flexarm_importer)
+flexarm_add_tools_test(value_conversion_test SOURCES value_conversion_test.cpp LIBS flexarm_ssp)
+flexarm_add_tools_test(value_resolution_test SOURCES value_resolution_test.cpp LIBS flexarm_ssp)
+flexarm_add_tools_test(ssp_schema_test SOURCES ssp_schema_test.cpp LIBS LibXml2::LibXml2)
+target_compile_definitions(ssp_schema_test PRIVATE "FLEXARM_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 flexarm_add_tools_test(interface_check_test SOURCES interface_check_test.cpp LIBS flexarm_ssp)

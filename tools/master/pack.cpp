@@ -9,6 +9,8 @@
 #include <system_error>
 
 #include "common/error.hpp"
+#include "tools/master/flexarm_annotations.hpp"
+#include "tools/master/package_annotations.hpp"
 #include "tools/master/system_package.hpp"
 #include "tools/master/zip_writer.hpp"
 #include "tools/ssp/source_rewrite.hpp"
@@ -112,15 +114,6 @@ void planSource(Plan& plan, const std::string& owner, const std::string& sourceT
   plan.owners.emplace(entry, owner + " source '" + sourceText + "'");
 }
 
-void planBindings(Plan& plan, const std::string& owner,
-                  const std::vector<ssp::ParameterBinding>& bindings) {
-  for (const ssp::ParameterBinding& binding : bindings) {
-    if (!binding.sourceText.empty()) {
-      planSource(plan, owner + " parameter binding", binding.sourceText, binding.source);
-    }
-  }
-}
-
 }  // namespace
 
 PackReport packSystem(const fs::path& ssdFile, const fs::path& output) {
@@ -135,12 +128,10 @@ PackReport packSystem(const fs::path& ssdFile, const fs::path& output) {
                     "' must be named *.ssp, which is how 'flexarm run' knows a package");
   }
   const ssp::SystemStructure structure = ssp::readSystemStructure(ssdFile);
+  const FlexarmAnnotations annotations = readFlexarmAnnotations(ssdFile);
   Plan plan;
-  planBindings(plan, "the system's", structure.systemParameterBindings);
-  for (const ssp::Component& component : structure.components) {
-    const std::string owner = "component '" + component.name + "'";
-    planSource(plan, owner, component.sourceText, component.source);
-    planBindings(plan, owner, component.parameterBindings);
+  for (const ssp::SourceReference& source : structure.sources) {
+    planSource(plan, source.owner, source.text, source.file);
   }
 
   PackReport report;
@@ -150,7 +141,12 @@ PackReport packSystem(const fs::path& ssdFile, const fs::path& output) {
   report.entries.insert(report.entries.end(), resources.begin(), resources.end());
 
   std::vector<ZipEntry> entries;
-  entries.push_back({kDefaultSystemEntry, ssp::rewriteSources(ssdFile, plan.replacements), true});
+  const ssp::xml::Document document = ssp::xml::readFile(ssdFile);
+  ssp::rewriteSources(document.get(), plan.replacements, ssdFile);
+  PortableSettings portable;
+  portable.stepSize = annotations.stepSize.value_or(portable.stepSize);
+  makeAnnotationsPortable(document.get(), portable, ssdFile);
+  entries.push_back({kDefaultSystemEntry, ssp::serialiseDocument(document.get(), ssdFile), true});
   for (const PackedEntry& resource : resources) {
     refuseOwnInput(output, resource.from);
     const bool isFmu = resource.from.extension() == ".fmu";  // a zip already: stored as it is
