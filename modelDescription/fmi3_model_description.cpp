@@ -60,6 +60,18 @@ std::string_view toString(Fmi3Causality causality) {
   return "local";
 }
 
+bool isPeriodicInputClock(const Fmi3Variable& variable) {
+  const std::string& v = variable.intervalVariability;
+  return variable.type == Fmi3Type::Clock && variable.causality == Fmi3Causality::Input &&
+         (v == "constant" || v == "fixed" || v == "tunable");
+}
+
+bool Fmi3ModelDescription::declaresClocks() const {
+  for (const Fmi3Variable& variable : modelVariables)
+    if (variable.type == Fmi3Type::Clock) return true;
+  return false;
+}
+
 const Fmi3Variable* Fmi3ModelDescription::findVariable(std::uint32_t valueReference) const {
   for (const Fmi3Variable& variable : modelVariables) {
     if (variable.valueReference == valueReference) return &variable;

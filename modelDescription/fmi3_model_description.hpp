@@ -89,6 +89,11 @@ struct Fmi3Variable {
   bool intermediateUpdate = false;
   std::vector<std::uint32_t> clocks;  // valueReferences of the clocks this variable belongs to
   std::vector<std::string> aliases;   // names of <Alias> children
+  // A Clock's intervalVariability (section 2.2.8.2): "constant", "fixed" or "tunable" for a
+  // time-based periodic clock, "changing" or "countdown" for an aperiodic one, "triggered";
+  // empty for the other types.
+  std::string intervalVariability;
+  std::optional<double> shiftDecimal;  // a Clock's first tick after the start time; absent: 0
 
   bool isArray() const { return !dimensions.empty(); }
   bool operator==(const Fmi3Variable&) const = default;
@@ -116,6 +121,12 @@ struct Fmi3CoSimulation {
 
   bool operator==(const Fmi3CoSimulation&) const = default;
 };
+
+// Section 2.2.8.2: a time-based periodic input clock (intervalVariability constant, fixed or
+// tunable), ticking at t_start + shift + k interval, the interval given by the FMU
+// (fmi3GetIntervalDecimal): a fixed-step importer can activate it at its ticks. Aperiodic clocks
+// (changing, countdown) and triggered ones need an importer that schedules events.
+bool isPeriodicInputClock(const Fmi3Variable& variable);
 
 // Section 2.4.8: an Output, ContinuousStateDerivative, ClockedState, InitialUnknown or
 // EventIndicator. No dependencies attribute means "depends on all knowns"; an empty list none.
@@ -161,6 +172,7 @@ struct Fmi3ModelDescription {
 
   // The variable with this value reference, or nullptr.
   const Fmi3Variable* findVariable(std::uint32_t valueReference) const;
+  bool declaresClocks() const;
 
   bool operator==(const Fmi3ModelDescription&) const = default;
 };

@@ -143,6 +143,10 @@ Fmi3Variable readVariable(const xmlNode* node, Fmi3Type type) {
   v.reinit = a.boolOr("reinit", false);
   v.intermediateUpdate = a.boolOr("intermediateUpdate", false);
   v.clocks = valueReferenceList(node, a, "clocks");
+  if (type == Fmi3Type::Clock) {
+    v.intervalVariability = a.text("intervalVariability");
+    v.shiftDecimal = a.optionalDouble("shiftDecimal");
+  }
   for (const xmlNode* c : childElements(node)) {
     const Attributes ca(c);
     if (isElement(c, "Dimension")) {

@@ -85,6 +85,14 @@ foreach(id ${project_fmus})
   add_dependencies(closed_loop_scenarios_test ${id}_fmu)
 endforeach()
 
+# The FMI 3.0 versions of the project's FMUs through the flexarm executable, against the FMI 2.0
+# ones: four shipped scenarios twice (2 s), the packaged descriptions against the schema.
+flexarm_add_master_test(fmi3_project_fmus_test EXECUTABLE SOURCES ${PROJECT_SOURCE_DIR}/tests/tools/zip_builder.cpp)
+target_compile_definitions(fmi3_project_fmus_test PRIVATE "FLEXARM_FMI3_STANDARD_DIR=\"${FLEXARM_FMI3_STANDARD_DIR}\"")
+foreach(id ${project_fmus})
+  add_dependencies(fmi3_project_fmus_test ${id}_fmu ${id}_fmi3_fmu)
+endforeach()
+
 # The two-link scenarios against the two-link libraries run directly.
 flexarm_add_master_test(two_link_scenarios_test FMUS LIBS flexarm_two_link_control)
 add_dependencies(two_link_scenarios_test TwoLinkArm_fmu TwoLinkComputedTorque_fmu TwoLinkLqr_fmu)

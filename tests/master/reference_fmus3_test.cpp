@@ -8,8 +8,9 @@
 // What FMI 3.0 changes for the master, and is asserted here: events reported by fmi3DoStep
 // (eventHandlingNeeded) are handled in Event Mode at the communication point (BouncingBall,
 // Stair); terminateSimulation ends the run after the step that reported it (Stair); arrays are
-// carried element by element (StateSpace); in Step Mode an output is what the last fmi3DoStep
-// computed, never re-evaluated after an input is set (Feedthrough under Jacobi); the two
+// carried element by element (StateSpace); an input set at a communication point is set in Event
+// Mode, where a get evaluates, so a feedthrough output follows it at once (Feedthrough under
+// Jacobi, as with FMI 2.0); the two
 // versions run side by side in one system; Scheduled Execution and Model Exchange only FMUs are
 // refused with one line.
 #include <gtest/gtest.h>
@@ -146,11 +147,12 @@ TEST_F(ReferenceFmu3Run, DahlquistIntoFeedthroughUnderGaussSeidelArrivesUnchange
   for (std::size_t n = 0; n < x.size(); ++n) EXPECT_EQ(y[n], x[n]) << "row " << n;
 }
 
-TEST_F(ReferenceFmu3Run, FeedthroughUnderJacobiShowsTheValueItsLastStepComputedNotOneEvaluatedAfterTheSet) {
+TEST_F(ReferenceFmu3Run, FeedthroughUnderJacobiGivesTheValueEvaluatedAfterTheSetInEventMode) {
   // FMI 3.0 section 4.2.1: in Step Mode a get does not evaluate the equations, and a get after a
-  // set is not allowed before the next fmi3DoStep. Under Jacobi f steps from t_k with x(t_k), so
-  // at t_{k+1} its output is x(t_k): one step behind, where the FMI 2.0 Feedthrough, which
-  // evaluates on a get, gives x(t_{k+1}). Row 0 is Initialization Mode, where a get evaluates.
+  // set is not allowed before the next fmi3DoStep; in Event Mode a get evaluates. Feedthrough has
+  // hasEventMode, so the master sets f's input at t_{k+1} in Event Mode and reads x(t_{k+1}) there,
+  // as the FMI 2.0 Feedthrough, which evaluates on a get, gives it. (In Step Mode alone the output
+  // would be x(t_k), what f's step from t_k computed.)
   const Csv csv = run(SsdBuilder()
                           .component("d", reference3("Dahlquist"))
                           .component("f", reference3("Feedthrough"))
@@ -164,9 +166,10 @@ TEST_F(ReferenceFmu3Run, FeedthroughUnderJacobiShowsTheValueItsLastStepComputedN
                             y2 = csv.values("f2.Float64_continuous_output");
   EXPECT_EQ(y3[0], 1.0);
   for (std::size_t n = 1; n < x.size(); ++n) {
-    EXPECT_EQ(y3[n], x[n - 1]) << "row " << n;
+    EXPECT_EQ(y3[n], x[n]) << "row " << n;
     EXPECT_EQ(y2[n], x[n]) << "row " << n;
   }
+  EXPECT_NE(x[1], x[0]) << "x changes from row to row, so a lag would show";
 }
 
 TEST_F(ReferenceFmu3Run, BouncingBallHandlesItsImpactInEventModeAtTheStepForwardEulerSays) {

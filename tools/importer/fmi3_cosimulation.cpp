@@ -221,6 +221,8 @@ Fmi3CoSimulation::Fmi3CoSimulation(std::shared_ptr<const Fmi3Binary> binary,
       column.touchedStamp.push_back(0);
     });
   }
+  for (const md::Fmi3Variable& v : description_->modelVariables)
+    if (md::isPeriodicInputClock(v)) clocks_.push_back({v.valueReference, v.shiftDecimal.value_or(0.0), 0.0, 0});
   handles_.reserve(view_->elements.size());
   for (const Fmi3ScalarElement& element : view_->elements) {
     const md::Fmi3Variable& v = description_->modelVariables[element.variable];
@@ -297,6 +299,8 @@ void Fmi3CoSimulation::requireSettable(std::uint32_t h, const char* function) co
 
 template <typename Put>
 void Fmi3CoSimulation::writeThrough(std::span<const std::uint32_t> handles, Put&& put, const char* function) {
+  // Direct feedthrough at a communication point: the writes go to Event Mode (see the header).
+  if (mode_ == Mode::Step && eventModeUsed_ && !handles.empty()) eventModeAt(time_);
   // Into the snapshot first, remembering each touched variable once per column ...
   for (std::size_t i = 0; i < handles.size(); ++i) {
     const Handle& entry = handle(handles[i], function);
@@ -420,9 +424,26 @@ void Fmi3CoSimulation::enterInitializationMode() {
 }
 
 void Fmi3CoSimulation::exitInitializationMode() {
+  if (!clocks_.empty()) {
+    std::vector<fmi3ValueReference> references;
+    for (const PeriodicClock& c : clocks_) references.push_back(c.valueReference);
+    const std::vector<double> intervals = instance_.intervalDecimals(references);
+    for (std::size_t i = 0; i < clocks_.size(); ++i) {
+      if (!(intervals[i] > 0.0) || !std::isfinite(intervals[i]))
+        throw Error(ErrorCode::Unsupported, "instance '" + name() + "': fmi3GetIntervalDecimal gave the interval " +
+                                                secondsText(intervals[i]) + " for a periodic clock; it must be > 0 s");
+      clocks_[i].interval = intervals[i];
+      clocks_[i].next = 0;
+    }
+    if (!eventModeUsed_)
+      throw Error(ErrorCode::Unsupported, "instance '" + name() + "' has clocks but no Event Mode (hasEventMode = "
+                                          "false), where FMI 3.0 section 4.4 requires it");
+  }
   instance_.exitInitializationMode();
+  time_ = startTime_;
   if (eventModeUsed_) {
     mode_ = Mode::Event;  // section 2.3.3: with eventModeUsed the FMU is now in Event Mode
+    eventModeAt(startTime_);
     settleEvents(startTime_, true);
   } else {
     mode_ = Mode::Step;
@@ -430,11 +451,30 @@ void Fmi3CoSimulation::exitInitializationMode() {
   snapshotAll();
 }
 
-void Fmi3CoSimulation::settleEvents(double time, bool alreadyInEventMode) {
-  if (!alreadyInEventMode) {
+bool Fmi3CoSimulation::clockTicksAt(double time) const {
+  const double slack = 1e-9 * std::max(1.0, std::abs(time));
+  for (const PeriodicClock& c : clocks_)
+    if (std::abs(startTime_ + c.shift + static_cast<double>(c.next) * c.interval - time) <= slack) return true;
+  return false;
+}
+
+void Fmi3CoSimulation::eventModeAt(double time) {
+  if (mode_ != Mode::Event) {
     instance_.enterEventMode();
     mode_ = Mode::Event;
   }
+  const double slack = 1e-9 * std::max(1.0, std::abs(time));
+  std::vector<fmi3ValueReference> due;
+  for (PeriodicClock& c : clocks_) {
+    if (std::abs(startTime_ + c.shift + static_cast<double>(c.next) * c.interval - time) > slack) continue;
+    due.push_back(c.valueReference);
+    ++c.next;
+  }
+  if (!due.empty()) instance_.activateClocks(due);
+}
+
+void Fmi3CoSimulation::settleEvents(double time, bool alreadyInEventMode) {
+  if (!alreadyInEventMode) eventModeAt(time);
   for (int iteration = 1;; ++iteration) {
     const Fmi3DiscreteStates states = instance_.updateDiscreteStates();
     nextEventTime_ = states.nextEventTimeDefined ? std::optional<double>(states.nextEventTime) : std::nullopt;
@@ -453,6 +493,14 @@ void Fmi3CoSimulation::settleEvents(double time, bool alreadyInEventMode) {
 }
 
 StepResult Fmi3CoSimulation::doStep(double currentCommunicationPoint, double communicationStepSize) {
+  if (mode_ == Mode::Event && !endRequested_) {
+    // The Event Mode a write at this point entered (direct feedthrough, see the header).
+    settleEvents(currentCommunicationPoint, true);
+    if (endRequested_) {
+      snapshotAll();
+      return StepResult::Completed;  // the FMU asked to end here: the step is not taken
+    }
+  }
   if (mode_ != Mode::Step)
     throw Error(ErrorCode::InvalidState, "fmi3DoStep for instance '" + name() + "' outside Step Mode" +
                                              (endRequested_ ? " (it asked to end the simulation)" : ""));
@@ -467,10 +515,12 @@ StepResult Fmi3CoSimulation::doStep(double currentCommunicationPoint, double com
     endRequested_ = true;
   } else if (eventModeUsed_) {
     const double reached = currentCommunicationPoint + communicationStepSize;
-    // Section 4.2.1: Event Mode when the FMU asks, or when time reaches the nextEventTime it gave.
+    time_ = reached;
+    // Section 4.2.1: Event Mode when the FMU asks, when time reaches the nextEventTime it gave, or
+    // when a clock ticks.
     const bool timeEvent =
         nextEventTime_ && *nextEventTime_ <= reached + 1e-9 * std::max(1.0, std::abs(reached));
-    if (outcome.eventHandlingNeeded || timeEvent) settleEvents(reached, false);
+    if (outcome.eventHandlingNeeded || timeEvent || clockTicksAt(reached)) settleEvents(reached, false);
   }
   snapshotAll();
   return outcome.warning ? StepResult::CompletedWithWarning : StepResult::Completed;
@@ -487,6 +537,8 @@ void Fmi3CoSimulation::reset() {
   mode_ = Mode::Instantiated;
   endRequested_ = false;
   nextEventTime_.reset();
+  time_ = startTime_;
+  for (PeriodicClock& c : clocks_) c.next = 0;
   fillStartValues();
 }
 

@@ -19,6 +19,21 @@
 // calls fmi3UpdateDiscreteStates until discreteStatesNeedUpdate is false (at most 100 times), and
 // returns to Step Mode. terminateSimulation from the step or the event iteration ends the
 // simulation after this communication point (endsSimulation()). An early return is refused.
+//
+// Direct feedthrough at a communication point (section 4.2.1: in Step Mode a get after a set is
+// not allowed, so Step Mode has none). With eventModeUsed, the first write at a communication
+// point enters Event Mode, where "fmi3Get{VariableType} ... triggers an evaluation": the inputs
+// set there give the outputs read there, as fmi2Set then fmi2Get does in FMI 2.0. The next
+// fmi3DoStep first leaves that Event Mode (fmi3UpdateDiscreteStates until settled, then
+// fmi3EnterStepMode). Without Event Mode an output read after a write is the last step's.
+//
+// Clocks (section 2.2.8.2). The time-based periodic input clocks (md::isPeriodicInputClock; the
+// package refuses any other) tick at t_start + shift + k T, T from fmi3GetIntervalDecimal at the
+// end of Initialization Mode. At every communication point that is a tick the instance enters
+// Event Mode and activates them with fmi3SetClock before anything is written or read there (right
+// after fmi3ExitInitializationMode for the ticks at t_start). A tick that falls inside a
+// communication step cannot be reached by a fixed-step master: the FMU refuses that step (or
+// returns early, which is refused), with its message.
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -87,6 +102,9 @@ class Fmi3CoSimulation {
   // In Initialization and Event Mode: reads the variables of these handles from the FMU.
   void refresh(std::span<const std::uint32_t> handles);
   void settleEvents(double time, bool alreadyInEventMode);
+  // Event Mode at `time` (entered unless the FMU is in it), the clocks that tick then activated.
+  void eventModeAt(double time);
+  bool clockTicksAt(double time) const;
   void requireSettable(std::uint32_t h, const char* function) const;
   template <typename Put>
   void writeThrough(std::span<const std::uint32_t> handles, Put&& put, const char* function);
@@ -99,6 +117,14 @@ class Fmi3CoSimulation {
   std::optional<double> tolerance_, stopTime_;
   double startTime_ = 0.0;
   std::optional<double> nextEventTime_;
+  double time_ = 0.0;  // the current communication point
+  struct PeriodicClock {
+    fmi3ValueReference valueReference = 0;
+    double shift = 0.0;
+    double interval = 0.0;
+    std::int64_t next = 0;  // the index of the next tick to activate
+  };
+  std::vector<PeriodicClock> clocks_;
   bool endRequested_ = false;
   std::vector<Handle> handles_;
   std::unique_ptr<Columns> columns_;

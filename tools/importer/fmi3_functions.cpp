@@ -50,6 +50,8 @@ void forEachFunction(Fmi3Functions& f, Visitor&& visit) {
   visit("fmi3SerializeFMUState", f.serializeFMUState);
   visit("fmi3DeserializeFMUState", f.deserializeFMUState);
   visit("fmi3UpdateDiscreteStates", f.updateDiscreteStates);
+  visit("fmi3SetClock", f.setClock);
+  visit("fmi3GetIntervalDecimal", f.getIntervalDecimal);
   visit("fmi3EnterStepMode", f.enterStepMode);
   visit("fmi3DoStep", f.doStep);
 }

@@ -3,8 +3,8 @@
 // FMI 3.0 sections 2.2 and 2.3 that a fixed-step co-simulation master needs and the co-simulation
 // functions of section 4.2. FMI 3.0 has every FMU export every function of the interface types it
 // offers (a function of an unused capability returns fmi3Error), so a binary lacking one of these
-// is refused. Binary and clock access, model exchange and scheduled execution are not resolved:
-// the master uses none of them.
+// is refused. Binary access, the other clock functions, model exchange and scheduled execution are
+// not resolved: the master uses none of them.
 #include <string>
 #include <vector>
 
@@ -55,6 +55,9 @@ struct Fmi3Functions {
   fmi3SerializeFMUStateTYPE* serializeFMUState = nullptr;
   fmi3DeserializeFMUStateTYPE* deserializeFMUState = nullptr;
   fmi3UpdateDiscreteStatesTYPE* updateDiscreteStates = nullptr;
+  // Clocks (section 2.2.8): activating time-based periodic input clocks and reading their intervals.
+  fmi3SetClockTYPE* setClock = nullptr;
+  fmi3GetIntervalDecimalTYPE* getIntervalDecimal = nullptr;
   // Co-simulation functions (section 4.2)
   fmi3EnterStepModeTYPE* enterStepMode = nullptr;
   fmi3DoStepTYPE* doStep = nullptr;

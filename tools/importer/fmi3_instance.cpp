@@ -155,6 +155,25 @@ FLEXARM_FMI3_SIMPLE_CALL(terminate, terminate, "fmi3Terminate")
 FLEXARM_FMI3_SIMPLE_CALL(reset, reset, "fmi3Reset")
 #undef FLEXARM_FMI3_SIMPLE_CALL
 
+void Fmi3Instance::activateClocks(std::span<const fmi3ValueReference> clocks) {
+  detail::Fmi3Core& c = core();
+  c.requireCallable("fmi3SetClock");
+  // fmi3Clock is bool, and std::vector<bool> is packed: a plain array for the C call.
+  const std::unique_ptr<fmi3Clock[]> active = std::make_unique<fmi3Clock[]>(clocks.size());
+  for (std::size_t i = 0; i < clocks.size(); ++i) active[i] = fmi3ClockActive;
+  c.check(c.functions.setClock(c.instance, clocks.data(), clocks.size(), active.get()), "fmi3SetClock");
+}
+
+std::vector<double> Fmi3Instance::intervalDecimals(std::span<const fmi3ValueReference> clocks) {
+  detail::Fmi3Core& c = core();
+  c.requireCallable("fmi3GetIntervalDecimal");
+  std::vector<double> intervals(clocks.size(), 0.0);
+  std::vector<fmi3IntervalQualifier> qualifiers(clocks.size(), fmi3IntervalNotYetKnown);
+  c.check(c.functions.getIntervalDecimal(c.instance, clocks.data(), clocks.size(), intervals.data(), qualifiers.data()),
+          "fmi3GetIntervalDecimal");
+  return intervals;
+}
+
 Fmi3DiscreteStates Fmi3Instance::updateDiscreteStates() {
   detail::Fmi3Core& c = core();
   c.requireCallable("fmi3UpdateDiscreteStates");

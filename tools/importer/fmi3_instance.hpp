@@ -86,6 +86,10 @@ class Fmi3Instance {
   fmi3Status enterEventMode();
   Fmi3DiscreteStates updateDiscreteStates();
   fmi3Status enterStepMode();
+  // Section 2.2.8: fmi3SetClock activating these input clocks (in Event Mode), and
+  // fmi3GetIntervalDecimal (in Initialization or Event Mode).
+  void activateClocks(std::span<const fmi3ValueReference> clocks);
+  std::vector<double> intervalDecimals(std::span<const fmi3ValueReference> clocks);
   fmi3Status terminate();
   fmi3Status reset();
 

@@ -108,10 +108,12 @@ md::Fmi3ModelDescription readFmi3Description(const std::filesystem::path& fmu, c
                     (description.scheduledExecution ? " and does not run Scheduled Execution (docs/master.md)" : ""));
   }
   for (const md::Fmi3Variable& v : description.modelVariables) {
-    if (v.type == md::Fmi3Type::Clock) {
+    if (v.type == md::Fmi3Type::Clock && !md::isPeriodicInputClock(v)) {
       throw Error(ErrorCode::Unsupported,
-                  fmuLabel(fmu) + " declares clock '" + v.name +
-                      "' (FMI 3.0 section 2.2.8); the master activates no clocks, so it does not run FMUs with clocks");
+                  fmuLabel(fmu) + " declares clock '" + v.name + "' (causality " + std::string(md::toString(v.causality)) +
+                      ", intervalVariability " + (v.intervalVariability.empty() ? "absent" : v.intervalVariability) +
+                      "); the master activates only time-based periodic input clocks (intervalVariability constant, "
+                      "fixed or tunable, FMI 3.0 section 2.2.8.2) at their ticks (docs/master.md)");
     }
   }
   requireUsableModelIdentifier(fmu, description.coSimulation->modelIdentifier);

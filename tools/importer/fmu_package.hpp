@@ -37,7 +37,8 @@ class FmuPackage {
   // problems, "FMU '<file>' ..." for the rest, with paths inside the archive shown relative to
   // it): Io for a missing file, Parse for a bad archive or description, Unsupported for an FMI version other than 2.0
   // and 3.0, an FMU without CoSimulation (an FMI 3.0 FMU of Model Exchange or Scheduled Execution
-  // only), an FMI 3.0 FMU with clocks, a missing binary (naming the expected path inside the archive)
+  // only), an FMI 3.0 FMU with a clock other than a time-based periodic input clock
+  // (md::isPeriodicInputClock), a missing binary (naming the expected path inside the archive)
   // or a binary that lacks a function or reports another version or types platform.
   explicit FmuPackage(const std::filesystem::path& fmuFile, const PackageOptions& options = {});
 
