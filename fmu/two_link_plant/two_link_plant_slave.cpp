@@ -103,7 +103,7 @@ const VariableTable<V>& twoLinkTable() {
                     .describe("exponential: exprb43 about the nearest grid pose, the fast modes exact; cvode: BDF"));
     t.push_back(variable("relativeTolerance", vr::kRelativeTolerance, &V::relativeTolerance).parameter()
                     .range(1e-14, 0.1).describe("Relative tolerance: CVODE's, or the exponential solver's substep "
-                                                "1 ms sqrt(r / 1e-8) (fmi2SetupExperiment's tolerance overrides it)"));
+                                                "1 ms sqrt(r / 1e-8) (the experiment's tolerance overrides it)"));
     t.push_back(variable("absoluteTolerance", vr::kAbsoluteTolerance, &V::absoluteTolerance).parameter()
                     .range(1e-20, 1).describe("CVODE absolute tolerance (solver = cvode)"));
     t.push_back(variable("maxSolverSteps", vr::kMaxSolverSteps, &V::maxSolverSteps).parameter().range(1, 100000000)
