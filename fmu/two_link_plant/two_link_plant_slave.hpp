@@ -16,10 +16,10 @@ namespace flexarm::fmu {
 // (those of model::two_link::TwoLinkParameters, docs/two_link.md).
 struct TwoLinkPlantVariables {
   // Parameters (fixed).
-  double link1Length = 0.5, link1Width = 40e-3, link1Thickness = 4e-3, link1YoungsModulus = 70e9,
-         link1Density = 2700.0, link1ShearModulus = 26e9, link1Damping = 0.5;
-  double link2Length = 0.5, link2Width = 40e-3, link2Thickness = 4e-3, link2YoungsModulus = 70e9,
-         link2Density = 2700.0, link2ShearModulus = 26e9, link2Damping = 0.5;
+  double link1Length = 0.5, link1Width = 40e-3, link1Thickness = 4e-3, link1YoungsModulus = model::two_link::kSeedLink1YoungsModulus,
+         link1Density = 2700.0, link1ShearModulus = 26e9, link1Damping = model::two_link::kSeedLink1Damping;
+  double link2Length = 0.5, link2Width = 40e-3, link2Thickness = 4e-3, link2YoungsModulus = model::two_link::kSeedLink2YoungsModulus,
+         link2Density = 2700.0, link2ShearModulus = 26e9, link2Damping = model::two_link::kSeedLink2Damping;
   double hub1Inertia = 0.02, actuatorMass = 0.4, actuatorInertia = 2.5e-4, hub2Inertia = 5e-3;
   double payloadMass = 0.1, payloadInertia = 0.0, gravity = 9.81;
   std::int32_t modeCount = 3;

@@ -50,6 +50,13 @@ void TwoLinkParameters::validate() const {
     throw Error(ErrorCode::InvalidArgument, "TwoLinkParameters.formulation is unknown: allowed decoupled, coupled");
 }
 
+TwoLinkParameters aluminiumStripArm() {
+  TwoLinkParameters p;
+  p.link1 = LinkParameters{};
+  p.link2 = LinkParameters{};
+  return p;
+}
+
 const char* toString(Formulation formulation) {
   return formulation == Formulation::Decoupled ? "decoupled" : "coupled";
 }

@@ -1,7 +1,8 @@
 #pragma once
 // Parameters of the two-flexible-link arm of seed 002 (Morris & Madani 1995), moving in the
-// vertical plane under gravity. The seed gives no table of values: the defaults are a plausible
-// aluminium arm, chosen and justified in docs/two_link.md.
+// vertical plane under gravity. The seed gives no table of values. The defaults are the seed's arm
+// as far as its open-loop poles (section 4.2.1) determine it: the aluminium-strip arm below with
+// each link's stiffness and damping fitted to those poles (seed_pole_fit.hpp, docs/two_link.md).
 #include <string>
 
 namespace flexarm::model::two_link {
@@ -30,9 +31,14 @@ struct LinkParameters {
   bool operator==(const LinkParameters&) const = default;
 };
 
+// The fitted values (fitSeedPoles from aluminiumStripArm(), seed_pole_fit.hpp), 5 digits: the poles
+// fix EI_j and c_j, carried here on the strip's section as an effective Young's modulus.
+inline constexpr double kSeedLink1YoungsModulus = 14.415e9, kSeedLink2YoungsModulus = 3.0592e9;  // N/m^2
+inline constexpr double kSeedLink1Damping = 2.0852, kSeedLink2Damping = 0.76466;                // kg/s
+
 struct TwoLinkParameters {
-  LinkParameters link1;
-  LinkParameters link2;
+  LinkParameters link1{.youngsModulus = kSeedLink1YoungsModulus, .dampingCoefficient = kSeedLink1Damping};
+  LinkParameters link2{.youngsModulus = kSeedLink2YoungsModulus, .dampingCoefficient = kSeedLink2Damping};
   double hub1Inertia = 0.02;       // kg m^2, motor 1 rotor and gearbox seen at joint 1
   double actuatorMass = 0.4;       // kg, m_m: motor 2 housing at the tip of link 1 (seed eq 35)
   double actuatorInertia = 2.5e-4; // kg m^2, motor 2 housing about its axis (turns with link 1's tip)
@@ -52,6 +58,11 @@ struct TwoLinkParameters {
   double link1TipMass() const { return actuatorMass + link2.mass() + payloadMass; }
   double link2TipMass() const { return payloadMass; }
 };
+
+// The arm of the first two-link work (docs/two_link.md, "the aluminium-strip arm"): the same
+// geometry, masses and hubs with the strip's own E = 70 GPa and c_j = 0.5 kg/s on both links; first
+// modes 3.44 Hz and 7.74 Hz. Shipped as tools/scenarios/two_link_aluminium_arm.ssv.
+TwoLinkParameters aluminiumStripArm();
 
 const char* toString(Formulation formulation);
 // Parses "decoupled" or "coupled"; throws naming the allowed values otherwise.

@@ -23,23 +23,27 @@ std::vector<std::complex<double>> upperHalf(const Eigen::VectorXcd& poles) {
 }
 
 TEST(TwoLinkLqr, SubsystemPolesAreTheModalFrequenciesWithSeedEq39Damping) {
-  const tl::TwoLinkArm arm{tl::TwoLinkParameters{}};
-  for (int link = 1; link <= 2; ++link) {
-    const auto poles = upperHalf(flexibleSubsystem(arm, link).A.eigenvalues());
-    const tl::LinkModes& m = arm.modes(link);
-    ASSERT_EQ(poles.size(), 3u);
-    for (int i = 0; i < 3; ++i) {
-      // s^2 + (c/m) s + omega^2 = 0: Re = -c/2m, |s| = omega.
-      EXPECT_NEAR(poles[static_cast<std::size_t>(i)].real(), -0.5 * 0.5 / m.modalMass(i), 1e-9);
-      EXPECT_NEAR(std::abs(poles[static_cast<std::size_t>(i)]), m.frequency(i), 1e-9 * m.frequency(i));
+  for (const tl::TwoLinkParameters& p : {tl::TwoLinkParameters{}, tl::aluminiumStripArm()}) {  // both shipped sets
+    const tl::TwoLinkArm arm{p};
+    for (int link = 1; link <= 2; ++link) {
+      const auto poles = upperHalf(flexibleSubsystem(arm, link).A.eigenvalues());
+      const tl::LinkModes& m = arm.modes(link);
+      const double c = link == 1 ? p.link1.dampingCoefficient : p.link2.dampingCoefficient;
+      ASSERT_EQ(poles.size(), 3u);
+      for (int i = 0; i < 3; ++i) {
+        // s^2 + (c/m) s + omega^2 = 0: Re = -c/2m, |s| = omega.
+        EXPECT_NEAR(poles[static_cast<std::size_t>(i)].real(), -0.5 * c / m.modalMass(i), 1e-9);
+        EXPECT_NEAR(std::abs(poles[static_cast<std::size_t>(i)]), m.frequency(i), 1e-9 * m.frequency(i));
+      }
     }
   }
 }
 
 TEST(TwoLinkLqr, WithTheSeedWeightsRealPartsMoveLeftAndImaginaryPartsStayClose) {
   // Seed 002 section 4.3.2: open-loop -1.12 +- 10.24i becomes -1.29 +- 10.24i, and so on.
-  // `ctest -R TwoLinkLqr -V` prints the poles quoted in docs/two_link.md.
-  const tl::TwoLinkArm arm{tl::TwoLinkParameters{}};
+  // `ctest -R TwoLinkLqr -V` prints the poles quoted in docs/two_link.md for the aluminium-strip
+  // arm (weights read in SI); the fitted arm under the seed's weights: two_link_seed_comparison_test.
+  const tl::TwoLinkArm arm{tl::aluminiumStripArm()};
   for (int link = 1; link <= 2; ++link) {
     const LinkLqrDesign d = designLinkLqr(arm, link, TwoLinkLqrWeights{});
     const auto open = upperHalf(d.openLoopPoles), closed = upperHalf(d.closedLoopPoles);

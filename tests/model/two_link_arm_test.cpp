@@ -157,8 +157,7 @@ TEST(TwoLinkArm, CoupledRigidBlockEqualsTheSeedRigidInertiaWhenUndeformed) {
   EXPECT_LT((t.gravity.head<2>() - rigid.gravity).cwiseAbs().maxCoeff(), 1e-12);
 }
 
-double conservedEnergyDrift(Formulation formulation, double* scale) {
-  TwoLinkParameters p;
+double conservedEnergyDrift(Formulation formulation, double* scale, TwoLinkParameters p) {
   p.formulation = formulation;
   p.link1.dampingCoefficient = p.link2.dampingCoefficient = 0.0;
   const TwoLinkArm arm(p);
@@ -186,29 +185,34 @@ double conservedEnergyDrift(Formulation formulation, double* scale) {
 }
 
 TEST(TwoLinkArm, UnforcedUndampedCoupledArmConservesEnergyToTheIntegratorTolerance) {
-  double scale = 0.0;
-  const double drift = conservedEnergyDrift(Formulation::Coupled, &scale);
-  EXPECT_GT(scale, 0.1);  // it did swing
-  EXPECT_LT(drift, 1e-6 * scale) << drift << " J of " << scale << " J";
+  for (const TwoLinkParameters& p : {TwoLinkParameters{}, aluminiumStripArm()}) {  // both shipped sets
+    double scale = 0.0;
+    const double drift = conservedEnergyDrift(Formulation::Coupled, &scale, p);
+    EXPECT_GT(scale, 0.1);  // it did swing
+    EXPECT_LT(drift, 1e-6 * scale) << drift << " J of " << scale << " J";
+  }
 }
 
 TEST(TwoLinkArm, UnforcedDecoupledRigidMotionConservesEnergyToTheIntegratorTolerance) {
-  double scale = 0.0;
-  const double drift = conservedEnergyDrift(Formulation::Decoupled, &scale);
-  EXPECT_GT(scale, 0.1);
-  EXPECT_LT(drift, 1e-6 * scale) << drift << " J of " << scale << " J";
+  for (const TwoLinkParameters& p : {TwoLinkParameters{}, aluminiumStripArm()}) {  // both shipped sets
+    double scale = 0.0;
+    const double drift = conservedEnergyDrift(Formulation::Decoupled, &scale, p);
+    EXPECT_GT(scale, 0.1);
+    EXPECT_LT(drift, 1e-6 * scale) << drift << " J of " << scale << " J";
+  }
 }
 
 TEST(TwoLinkArm, EquilibriumIsAtRestUnderItsHoldingTorque) {
   for (Formulation f : {Formulation::Coupled, Formulation::Decoupled}) {
-    TwoLinkParameters p;
-    p.formulation = f;
-    const TwoLinkArm arm(p);
-    const Eigen::Vector2d theta(0.5, -0.5);
-    const Eigen::VectorXd x = arm.equilibriumState(theta);
-    Eigen::VectorXd xDot(x.size());
-    arm.derivative(x, arm.holdingTorque(theta), xDot);
-    EXPECT_LT(xDot.cwiseAbs().maxCoeff(), 1e-9) << toString(f);
+    for (TwoLinkParameters p : {TwoLinkParameters{}, aluminiumStripArm()}) {  // both shipped sets
+      p.formulation = f;
+      const TwoLinkArm arm(p);
+      const Eigen::Vector2d theta(0.5, -0.5);
+      const Eigen::VectorXd x = arm.equilibriumState(theta);
+      Eigen::VectorXd xDot(x.size());
+      arm.derivative(x, arm.holdingTorque(theta), xDot);
+      EXPECT_LT(xDot.cwiseAbs().maxCoeff(), 1e-9) << toString(f);
+    }
   }
 }
 

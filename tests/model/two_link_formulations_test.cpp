@@ -9,8 +9,9 @@
 namespace flexarm::model::two_link {
 namespace {
 
+// The aluminium-strip arm (docs/two_link.md quotes these figures for it).
 double gapFor(double stiffnessFactor, double duration) {
-  TwoLinkParameters p;
+  TwoLinkParameters p = aluminiumStripArm();
   p.link1.youngsModulus *= stiffnessFactor;
   p.link2.youngsModulus *= stiffnessFactor;
   ManoeuvreOptions options;
@@ -35,7 +36,7 @@ TEST(TwoLinkFormulations, AgreeInTheSlowStiffLimitAndTheGapShrinksWithStiffness)
 TEST(TwoLinkFormulations, SeedManoeuvreGapIsReported) {
   // Not a pass/fail figure beyond sanity: docs/two_link.md quotes what this prints.
   ManoeuvreOptions options;
-  TwoLinkParameters p;
+  TwoLinkParameters p = aluminiumStripArm();
   p.formulation = Formulation::Coupled;
   const ManoeuvreTrace coupled = runManoeuvre(p, options);
   p.formulation = Formulation::Decoupled;

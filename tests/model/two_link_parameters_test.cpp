@@ -45,11 +45,27 @@ TEST(TwoLinkParameters, ModeCountOutsideOneToFourIsRefused) {
 }
 
 TEST(TwoLinkParameters, DerivedMassesFollowFromTheGeometry) {
-  TwoLinkParameters p;
+  const TwoLinkParameters p = aluminiumStripArm();
   // 0.5 m x 40 mm x 4 mm of aluminium at 2700 kg/m3.
   EXPECT_NEAR(p.link1.mass(), 0.5 * 0.04 * 0.004 * 2700.0, 1e-12);
   EXPECT_NEAR(p.link1.flexuralRigidity(), 70e9 * 0.04 * 0.004 * 0.004 * 0.004 / 12.0, 1e-9);
   EXPECT_NEAR(p.link1TipMass(), 0.4 + 0.216 + 0.1, 1e-12);
+}
+
+TEST(TwoLinkParameters, TheDefaultsAreTheAluminiumArmWithTheFittedStiffnessAndDamping) {
+  // docs/two_link.md "The seed's arm": only E_j and c_j differ (seed_pole_fit.hpp).
+  TwoLinkParameters fitted;
+  const TwoLinkParameters strip = aluminiumStripArm();
+  EXPECT_EQ(fitted.link1.youngsModulus, 14.415e9);
+  EXPECT_EQ(fitted.link2.youngsModulus, 3.0592e9);
+  EXPECT_EQ(fitted.link1.dampingCoefficient, 2.0852);
+  EXPECT_EQ(fitted.link2.dampingCoefficient, 0.76466);
+  EXPECT_EQ(strip.link1.youngsModulus, 70e9);
+  EXPECT_EQ(strip.link2.dampingCoefficient, 0.5);
+  fitted.link1.youngsModulus = fitted.link2.youngsModulus = 70e9;
+  fitted.link1.dampingCoefficient = fitted.link2.dampingCoefficient = 0.5;
+  EXPECT_EQ(fitted, strip);
+  EXPECT_NO_THROW(strip.validate());
 }
 
 TEST(TwoLinkParameters, FormulationNamesRoundTrip) {
