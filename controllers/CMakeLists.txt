@@ -1,7 +1,8 @@
 # controllers/: control laws on top of model/ (Eigen only, no FMI).
 # The two-link arm's controllers (seed 002 on its own system), on top of flexarm_control's Riccati
 # solvers and the two-link model (built or imported).
-add_library(flexarm_two_link_control STATIC two_link_subsystem.cpp two_link_lqr.cpp two_link_computed_torque.cpp)
+add_library(flexarm_two_link_control STATIC two_link_subsystem.cpp two_link_lqr.cpp two_link_computed_torque.cpp
+  two_link_seed_loop.cpp two_link_seed_comparison.cpp two_link_seed_figures.cpp)
 target_include_directories(flexarm_two_link_control PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(flexarm_two_link_control PUBLIC flexarm_control flexarm_two_link PRIVATE flexarm_warnings)
 if(FLEXARM_PREBUILT_CORE_DIR)  # linked from an ordinary build (cmake/flexarm_prebuilt_core.cmake)

@@ -1,20 +1,23 @@
 // The two-link scenarios (tools/scenarios/two_link_*.ssd) run by the master through the packaged
-// TwoLinkArm and TwoLinkComputedTorque FMUs: the seed 002 manoeuvre (+30 deg, -30 deg) reaches
-// its targets, and each run equals the same closed loop simulated directly on the libraries.
+// TwoLinkArm, TwoLinkComputedTorque and TwoLinkLqr FMUs, on both shipped parameter sets (the arm
+// fitted to seed 002's poles, the FMUs' defaults, and the aluminium strip of
+// two_link_aluminium_arm.ssv): each run equals the same closed loop simulated directly on the
+// libraries (controllers/two_link_seed_loop.hpp), and the seed 002 manoeuvre (+30 deg, -30 deg)
+// ends near its targets.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <iostream>
 #include <numbers>
+#include <utility>
 
-#include "controllers/sampled_design.hpp"
-#include "controllers/two_link_computed_torque.hpp"
-#include "controllers/two_link_lqr.hpp"
+#include "controllers/two_link_seed_comparison.hpp"
+#include "controllers/two_link_seed_loop.hpp"
 #include "master_test_support.hpp"
 #include "model/two_link/arm.hpp"
-#include "model/two_link/cvode_stepper.hpp"
 #include "tools/importer/temporary_folder.hpp"
 #include "tools/master/run.hpp"
 
@@ -27,14 +30,15 @@ namespace control = flexarm::control;
 namespace {
 
 constexpr double kDegree = std::numbers::pi / 180;
-constexpr double kStep = 1e-3;  // the scenarios' step
-constexpr int kSteps = 3000;    // 0 to 3 s
 
-Csv runScenario(const std::string& file) {
+constexpr const char* kAluminium = "two_link_aluminium_arm.ssv";
+
+Csv runScenario(const std::string& file, const char* parameterSet = nullptr) {
   const importer::TemporaryFolder folder("flexarm-two-link-scenario-test-");
   RunOptions options;
   options.systemFile = shippedScenario(file);
   options.outputFile = folder.path() / (file + ".csv");
+  if (parameterSet != nullptr) options.parameterFiles.push_back(shippedScenario(parameterSet));
   RunHooks hooks;
   hooks.fmuLog = silentLog();
   runSystem(options, hooks);
@@ -53,66 +57,24 @@ double residual(const Csv& csv, const std::string& column, double from) {
   return (hi - lo) / 2;
 }
 
-struct Direct {
-  std::vector<Eigen::Vector2d> theta, tip;  // at t_k, k = 0..kSteps
-};
-
-// The scenario's loop on the libraries: the coupled arm at the TwoLinkArm start values from rest
-// at (0, 0), eq 60 plus the scenarios' PD (30, 4 N m/rad; 3, 0.4 N m s/rad) at each t_k, held;
-// with `lqr`, minus K_j qhat_j of each link's observer (seed weights), the master's propagation
-// at t_k feeding the observer the feed-forward and deflection of t_k.
-Direct directLoop(bool boundBraking, bool lqr = false) {
-  const tl::TwoLinkParameters p;  // the plant's and the design's start values, coupled
-  const tl::TwoLinkArm arm(p);
-  control::TwoLinkComputedTorqueSpecification spec;
-  spec.boundBraking = boundBraking;
-  const control::TwoLinkComputedTorqueDesign design = control::designTwoLinkComputedTorque(arm, spec);
-  const Eigen::Vector2d kp(30, 4), kd(3, 0.4);
-  tl::TwoLinkCvodeStepper stepper(arm, flexarm::model::CvodeOptions{1e-8, 1e-10, 500000, 5});
-  Eigen::VectorXd x = arm.equilibriumState(Eigen::Vector2d::Zero());
-  const Eigen::Index n = arm.coordinateCount();
-  const control::TwoLinkLqrWeights weights;  // mu = 2, eta = sqrt 2
-  const std::array<control::LinkLqrDesign, 2> links{control::designLinkLqr(arm, 1, weights),
-                                                    control::designLinkLqr(arm, 2, weights)};
-  std::array<control::SampledPlant, 2> observer;
-  std::array<Eigen::VectorXd, 2> estimate;
-  for (std::size_t i = 0; i < 2; ++i) {
-    const control::FlexibleSubsystem& s = links[i].subsystem;
-    Eigen::MatrixXd g(s.A.rows(), 2);
-    g << s.B, links[i].observerGain;
-    observer[i] = control::discretisePlant(s.A - s.B * links[i].gain - links[i].observerGain * s.C, g, kStep);
-    estimate[i] = Eigen::VectorXd::Zero(s.A.rows());
-  }
-  Eigen::Vector2d startTorque, startTip;
-  Direct out;
-  for (int k = 0; k <= kSteps; ++k) {
-    const double t = k * kStep;
-    const Eigen::Vector2d theta = x.head<2>(), velocity = x.segment<2>(n);
-    const Eigen::Vector2d tip = arm.observe(x).tipDeflection;
-    out.theta.push_back(theta);
-    out.tip.push_back(tip);
-    if (k == kSteps) break;
-    const Eigen::Vector2d feedforward = design.torque(p, t) + kp.cwiseProduct(design.desiredAngle(t) - theta) +
-                                        kd.cwiseProduct(design.desiredVelocity(t) - velocity);
-    Eigen::Vector2d torque = feedforward;
-    if (lqr) {
-      if (k == 0) {
-        startTorque = feedforward;
-        startTip = tip;
-      }
-      for (std::size_t i = 0; i < 2; ++i) {
-        const auto j = static_cast<Eigen::Index>(i);
-        torque(j) -= (links[i].gain * estimate[i])(0);  // eq 88
-        estimate[i] = observer[i].A * estimate[i] +
-                      observer[i].B * Eigen::Vector2d(feedforward(j) - startTorque(j), tip(j) - startTip(j));
-      }
-    }
-    stepper.advance(x, torque, kStep);
-  }
-  return out;
+// The scenario's loop on the libraries: the coupled plant from rest at (0, 0), the controllers
+// designed on the FMUs' design arm (the fitted arm, TwoLinkParameters{}), the scenarios' settings.
+control::TwoLinkSeedTrace directLoop(control::TwoLinkSeedController controller,
+                                     const tl::TwoLinkParameters& plant = tl::TwoLinkParameters{}) {
+  control::TwoLinkSeedLoopOptions options = control::seedLoopOptions();
+  options.controller = controller;
+  return control::runTwoLinkSeedLoop(plant, tl::TwoLinkParameters{}, options);
 }
 
-void expectEqualsDirect(const Csv& csv, const Direct& direct) {
+// The three loops on the fitted arm, run once for the equality tests and the seed comparison.
+const control::TwoLinkSeedRuns& fittedRuns() {
+  static const control::TwoLinkSeedRuns runs{directLoop(control::TwoLinkSeedController::OpenLoop),
+                                             directLoop(control::TwoLinkSeedController::ComputedTorque),
+                                             directLoop(control::TwoLinkSeedController::Lqr)};
+  return runs;
+}
+
+void expectEqualsDirect(const Csv& csv, const control::TwoLinkSeedTrace& direct) {
   const auto t = csv.values("time");
   ASSERT_EQ(t.size(), direct.theta.size());
   const auto a1 = csv.values("plant.jointAngle[1]"), a2 = csv.values("plant.jointAngle[2]");
@@ -120,7 +82,7 @@ void expectEqualsDirect(const Csv& csv, const Direct& direct) {
   double angleGap = 0, tipGap = 0;
   for (std::size_t k = 0; k < t.size(); ++k) {
     angleGap = std::max({angleGap, std::abs(a1[k] - direct.theta[k](0)), std::abs(a2[k] - direct.theta[k](1))});
-    tipGap = std::max({tipGap, std::abs(u1[k] - direct.tip[k](0)), std::abs(u2[k] - direct.tip[k](1))});
+    tipGap = std::max({tipGap, std::abs(u1[k] - direct.tipDeflection[k](0)), std::abs(u2[k] - direct.tipDeflection[k](1))});
   }
   // The same torques through the same stepper: only the CSV's printed digits and the master's
   // communication times (t0 + k h against k h at the switches) may differ.
@@ -136,7 +98,7 @@ double reachedFor(const Csv& csv, const std::string& column, double target, doub
   return t.front();
 }
 
-void expectTargetsReached(const Csv& csv) {
+void printFigures(const Csv& csv) {
   // The figures of docs/two_link.md (ctest -V prints them; the move starts at 0.1 s).
   std::printf("final angles %.3f and %.3f deg; within 0.5 deg from %.3f s and %.3f s; residual tip "
               "amplitude from 1.5 s %.3f mm and %.3f mm, from 2 s %.3f mm and %.3f mm\n",
@@ -145,55 +107,124 @@ void expectTargetsReached(const Csv& csv) {
               reachedFor(csv, "plant.jointAngle[2]", -30 * kDegree, 0.5 * kDegree),
               residual(csv, "plant.tipDeflection[1]", 1.5) * 1e3, residual(csv, "plant.tipDeflection[2]", 1.5) * 1e3,
               residual(csv, "plant.tipDeflection[1]", 2.0) * 1e3, residual(csv, "plant.tipDeflection[2]", 2.0) * 1e3);
-  // The seed's manoeuvre: +30 deg and -30 deg. The PD holds the joints against the gravity the
-  // rigid eq 60 misses (link 1's sag, 27 mm: a moment the 30 N m/rad gain resists): within 0.5 deg.
-  EXPECT_NEAR(csv.values("plant.jointAngle[1]").back(), 30 * kDegree, 0.5 * kDegree);
-  EXPECT_NEAR(csv.values("plant.jointAngle[2]").back(), -30 * kDegree, 0.5 * kDegree);
   EXPECT_NEAR(csv.values("controller.desiredJointAngle[1]").back(), 30 * kDegree, 1e-12);
   EXPECT_NEAR(csv.values("controller.desiredJointAngle[2]").back(), -30 * kDegree, 1e-12);
-  // Residual tip vibration after the move (it ends at 0.1 + 1.18 s) under the seed's bounds,
-  // 24 mm and 8 mm.
+}
+
+// The aluminium-strip arm (the first two-link work's figures, unchanged): the PD holds the joints
+// against the gravity the rigid eq 60 misses (link 1's sag, 27 mm: a moment the 30 N m/rad gain
+// resists) within 0.5 deg, and the residual tip vibration after the move is under the seed's
+// bounds, 24 mm and 8 mm.
+void expectAluminiumTargetsReached(const Csv& csv) {
+  printFigures(csv);
+  EXPECT_NEAR(csv.values("plant.jointAngle[1]").back(), 30 * kDegree, 0.5 * kDegree);
+  EXPECT_NEAR(csv.values("plant.jointAngle[2]").back(), -30 * kDegree, 0.5 * kDegree);
   EXPECT_LT(residual(csv, "plant.tipDeflection[1]", 1.5), 24e-3);
   EXPECT_LT(residual(csv, "plant.tipDeflection[2]", 1.5), 8e-3);
 }
 
+// The fitted arm sags 140 and 103 mm (its first modes are the seed's 1.6 Hz): the same weak PD
+// leaves the joints 0.8 and 1.9 deg short, and link 2's residual vibration is over the seed's 8 mm
+// (docs/two_link.md "The seed's results" explains both). Asserted as the docs print them.
+void expectFittedFigures(const Csv& csv, double final1Deg, double final2Deg, double residual1Mm, double residual2Mm) {
+  printFigures(csv);
+  EXPECT_NEAR(csv.values("plant.jointAngle[1]").back() / kDegree, final1Deg, 0.01);
+  EXPECT_NEAR(csv.values("plant.jointAngle[2]").back() / kDegree, final2Deg, 0.01);
+  EXPECT_NEAR(residual(csv, "plant.tipDeflection[1]", 1.5) * 1e3, residual1Mm, 0.01);
+  EXPECT_NEAR(residual(csv, "plant.tipDeflection[2]", 1.5) * 1e3, residual2Mm, 0.01);
+}
+
 }  // namespace
 
-TEST(TwoLinkScenarios, OpenLoopReachesTheSeedsTargetsAndEqualsTheLibraries) {
+TEST(TwoLinkScenarios, OpenLoopOnTheFittedArmEqualsTheLibraries) {
   const Csv csv = runScenario("two_link_open_loop.ssd");
-  expectTargetsReached(csv);
-  expectEqualsDirect(csv, directLoop(false));
+  expectFittedFigures(csv, 29.204, -28.153, 8.405, 11.424);
+  expectEqualsDirect(csv, fittedRuns().openLoop);
 }
 
-TEST(TwoLinkScenarios, ComputedTorqueReachesTheSeedsTargetsAndEqualsTheLibraries) {
+TEST(TwoLinkScenarios, ComputedTorqueOnTheFittedArmEqualsTheLibraries) {
   const Csv csv = runScenario("two_link_computed_torque.ssd");
-  expectTargetsReached(csv);
-  expectEqualsDirect(csv, directLoop(true));
+  expectFittedFigures(csv, 29.204, -28.153, 8.405, 11.424);
+  expectEqualsDirect(csv, fittedRuns().computedTorque);
 }
 
-TEST(TwoLinkScenarios, TheSeedsBoundsDoNotBindOnThisArmSoBothRunsAreTheSame) {
-  // The predicted residual of the unbounded move is below both bounds, so the braking stays at
-  // the acceleration (b = a) and the rotation at the uncontrolled 1.18 s: the two runs coincide.
-  const tl::TwoLinkArm arm{tl::TwoLinkParameters{}};
-  control::TwoLinkComputedTorqueSpecification spec;
-  spec.boundBraking = false;
-  const control::TwoLinkComputedTorqueDesign unbounded = control::designTwoLinkComputedTorque(arm, spec);
-  ASSERT_LT(unbounded.residualAmplitude(0), 24e-3);
-  ASSERT_LT(unbounded.residualAmplitude(1), 8e-3);
+TEST(TwoLinkScenarios, TheSeedsBoundsDoNotBindOnEitherArmSoOpenLoopAndComputedTorqueAreTheSame) {
+  // The predicted residual of the unbounded move is below both bounds on both arms, so the braking
+  // stays at the acceleration (b = a) and the rotation at the uncontrolled 1.18 s: the runs
+  // coincide (docs/two_link.md: the seed's 1.72 s and 1.5 s are not reproduced, and why).
+  for (const tl::TwoLinkParameters& p : {tl::TwoLinkParameters{}, tl::aluminiumStripArm()}) {
+    const tl::TwoLinkArm arm{p};
+    control::TwoLinkComputedTorqueSpecification spec;
+    spec.boundBraking = false;
+    const control::TwoLinkComputedTorqueDesign unbounded = control::designTwoLinkComputedTorque(arm, spec);
+    ASSERT_LT(unbounded.residualAmplitude(0), 24e-3);
+    ASSERT_LT(unbounded.residualAmplitude(1), 8e-3);
+  }
   const Csv open = runScenario("two_link_open_loop.ssd");
   const Csv bounded = runScenario("two_link_computed_torque.ssd");
   EXPECT_EQ(open.values("plant.jointAngle[1]"), bounded.values("plant.jointAngle[1]"));
   EXPECT_EQ(open.values("plant.tipDeflection[1]"), bounded.values("plant.tipDeflection[1]"));
 }
 
-TEST(TwoLinkScenarios, LqrReachesTheSeedsTargetsAndEqualsTheLibraries) {
+TEST(TwoLinkScenarios, LqrOnTheFittedArmEqualsTheLibraries) {
   const Csv csv = runScenario("two_link_lqr.ssd");
-  expectTargetsReached(csv);
-  expectEqualsDirect(csv, directLoop(true, true));
+  printFigures(csv);
+  expectEqualsDirect(csv, fittedRuns().lqr);
   // The LQR acts: the joint torques differ from the computed-torque controller's feed-forward.
   const auto applied = csv.values("plant.torque[1]"), feedforward = csv.values("controller.torque[1]");
   double largest = 0;
   for (std::size_t k = 0; k < applied.size(); ++k) largest = std::max(largest, std::abs(applied[k] - feedforward[k]));
   std::printf("largest LQR correction on joint 1: %.3g N m\n", largest);
   EXPECT_GT(largest, 0.0);
+}
+
+TEST(TwoLinkScenarios, TheAluminiumArmParameterSetReachesTheTargetsAndEqualsTheLibraries) {
+  for (const auto& [file, controller] :
+       {std::pair{"two_link_open_loop.ssd", control::TwoLinkSeedController::OpenLoop},
+        std::pair{"two_link_computed_torque.ssd", control::TwoLinkSeedController::ComputedTorque}}) {
+    const Csv csv = runScenario(file, kAluminium);
+    expectAluminiumTargetsReached(csv);
+    expectEqualsDirect(csv, directLoop(controller, tl::aluminiumStripArm()));
+  }
+}
+
+// Seed 002's results beside the model's on the fitted arm (controllers/two_link_seed_comparison.hpp,
+// docs/two_link.md "The seed's results"), from the same loops: the seed's numbers as computed, at the
+// precision the docs print (a regression guard), and its qualitative claims.
+TEST(TwoLinkScenarios, TheSeedsNumbersAsTheDocsPrintThem) {
+  const std::vector<control::SeedComparisonRow> rows = control::seedComparison(tl::TwoLinkParameters{}, fittedRuns());
+  control::writeSeedComparison(std::cout, rows);
+  // The model's values: rotations (s), the LQR's relative decay shifts, the first phases (deg, s; NaN: none).
+  const double expected[] = {1.18, 1.18, 1.18, 1.18, 0.1705, 7.88e-05, 1.447, 0.003678};
+  ASSERT_EQ(rows.size(), 12u);
+  for (std::size_t i = 0; i < std::size(expected); ++i)
+    EXPECT_NEAR(rows[i].model, expected[i], 1e-3 * std::abs(expected[i]) + 1e-7) << rows[i].quantity;
+  for (std::size_t i = 8; i < 12; ++i) EXPECT_TRUE(std::isnan(rows[i].model)) << rows[i].quantity << " " << rows[i].model;
+}
+
+TEST(TwoLinkScenarios, TheSeedsClaimsOnTheFittedArm) {
+  const std::vector<control::SeedClaim> claims = control::seedClaims(tl::TwoLinkParameters{}, fittedRuns());
+  control::writeSeedClaims(std::cout, claims);
+  ASSERT_EQ(claims.size(), 11u);
+  // Those the model reproduces.
+  EXPECT_TRUE(claims[3].holds()) << claims[3].claim;   // link 1's residual under 24 mm
+  EXPECT_TRUE(claims[10].holds()) << claims[10].claim;  // LQR ahead of computed torque over the first 0.6 s
+  // Those it does not, as the numbers docs/two_link.md explains: the bounds do not bind (rotations
+  // stay 1.18 s, the two runs are the same), link 2 vibrates over 8 mm on the coupled plant, the LQR
+  // adds 12 % to the residuals and leaves the feed-forward's peak torque.
+  const std::array<std::pair<double, double>, 11> values{{{1.18, 1.18},
+                                                          {1.18, 1.18},
+                                                          {8.4052e-3, 8.4052e-3},
+                                                          {8.4052e-3, 24e-3},
+                                                          {9.4035e-3, 8.4052e-3},
+                                                          {5.5555, 5.5548},
+                                                          {11.424e-3, 11.424e-3},
+                                                          {11.424e-3, 8e-3},
+                                                          {12.827e-3, 11.424e-3},
+                                                          {1.0202, 1.0202},
+                                                          {4.3307, 4.3508}}};
+  for (std::size_t i = 0; i < claims.size(); ++i) {
+    EXPECT_NEAR(claims[i].leftValue, values[i].first, 1e-4 * std::abs(values[i].first)) << claims[i].claim;
+    EXPECT_NEAR(claims[i].rightValue, values[i].second, 1e-4 * std::abs(values[i].second)) << claims[i].claim;
+  }
 }
