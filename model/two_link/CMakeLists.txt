@@ -10,6 +10,7 @@ add_library(flexarm_two_link STATIC
   arm.cpp
   cvode_stepper.cpp
   manoeuvre.cpp
-  seed_pole_fit.cpp)
+  seed_pole_fit.cpp
+  finite_element_arm.cpp)
 target_include_directories(flexarm_two_link PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(flexarm_two_link PUBLIC flexarm_model Eigen3::Eigen SUNDIALS::cvode_static PRIVATE flexarm_warnings)

@@ -27,3 +27,6 @@ foreach(t two_link_parameters_test two_link_link_modes_test two_link_static_defl
     two_link_rigid_dynamics_test two_link_arm_test two_link_formulations_test)
   flexarm_add_test(${t} SOURCES ${t}.cpp LIBS flexarm_two_link LABELS model)
 endforeach()
+# The assumed modes against Hermite elements on the fitted arm (it designs the seed's move).
+flexarm_add_test(two_link_finite_element_test SOURCES two_link_finite_element_test.cpp LIBS flexarm_two_link_control
+  LABELS model)
