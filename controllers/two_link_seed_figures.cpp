@@ -53,8 +53,8 @@ void writeNyquist(std::ostream& out, const model::two_link::TwoLinkArm& arm) {
       const double w = 0.1 * std::pow(1e4, k / 1999.0);
       const Eigen::MatrixXcd m = std::complex<double>(0.0, w) * Eigen::MatrixXcd::Identity(n, n) -
                                  s.A.cast<std::complex<double>>();
-      const std::complex<double> g =
-          (s.C.cast<std::complex<double>>() * m.partialPivLu().solve(s.B.cast<std::complex<double>>()))(0);
+      const Eigen::VectorXcd x = m.partialPivLu().solve(s.B.cast<std::complex<double>>());
+      const std::complex<double> g = s.C.transpose().cast<std::complex<double>>().cwiseProduct(x).sum();
       std::snprintf(line, sizeof line, "%d,%.8g,%.8g,%.8g\n", link, w, g.real(), g.imag());
       out << line;
     }

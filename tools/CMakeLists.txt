@@ -16,7 +16,7 @@ endforeach()
 
 if(NOT FLEXARM_BINARIES_ONLY)
   add_executable(flexarm-model flexarm_model.cpp)
-  target_link_libraries(flexarm-model PRIVATE flexarm_model flexarm_warnings)
+  target_link_libraries(flexarm-model PRIVATE flexarm_model flexarm_two_link_control flexarm_warnings)
 endif()
 
 # The master: `flexarm run`, `sweep`, `report`, `info` and `check` (tools/master/cli.hpp).

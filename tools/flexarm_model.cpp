@@ -14,6 +14,10 @@
 #include "common/error.hpp"
 #include "model/flexible_arm.hpp"
 #include "model/rig_gap_study.hpp"
+#include "controllers/two_link_seed_figures.hpp"
+#include "controllers/two_link_seed_comparison.hpp"
+#include "model/two_link/arm.hpp"
+#include "model/two_link/seed_pole_fit.hpp"
 #include "model/simulation.hpp"
 
 namespace {
@@ -30,6 +34,7 @@ struct Options {
   std::string csvPath = "bang_bang_response.csv";
   int modes = 3;
   bool rigGap = false;
+  bool twoLinkSeed = false;
   bool elementsGiven = false;
 };
 
@@ -49,6 +54,9 @@ const char* kUsage =
     "  --csv FILE             response file (default bang_bang_response.csv)\n"
     "  --rig-gap              print the rig-gap study (issue 14, docs/rig_gap.md) as CSV and exit;\n"
     "                         32 elements unless --elements is given\n"
+    "  --two-link-seed        print the two-link arm's fit to seed 002's poles, its root loci and\n"
+    "                         Nyquist data, and the seed's numbers beside the model's, as CSV, and\n"
+    "                         exit (docs/two_link.md; runs the three scenario loops, about 30 s)\n"
     "  --help                 this text\n";
 
 double parseNumber(const char* flag, const char* text) {
@@ -72,6 +80,10 @@ Options parseArguments(int argc, char** argv) {
     }
     if (flag == "--rig-gap") {
       o.rigGap = true;
+      continue;
+    }
+    if (flag == "--two-link-seed") {
+      o.twoLinkSeed = true;
       continue;
     }
     if (i + 1 >= argc) throw flexarm::Error(flexarm::ErrorCode::InvalidArgument, flag + ": missing value (see --help)");
@@ -151,6 +163,23 @@ void printSummary(const Options& o, const FlexibleArm& arm, const std::vector<Tr
 int main(int argc, char** argv) {
   try {
     const Options o = parseArguments(argc, argv);
+    if (o.twoLinkSeed) {
+      namespace tl = flexarm::model::two_link;
+      namespace control = flexarm::control;
+      const tl::TwoLinkParameters arm;  // the fitted arm
+      std::cout << "# the fit (model/two_link/seed_pole_fit.hpp), from the aluminium-strip arm\n";
+      tl::writeSeedPoleFitTable(std::cout, tl::fitSeedPoles(tl::aluminiumStripArm()));
+      std::cout << "# root loci under the LQR weight (seed figure 4)\n";
+      control::writeRootLoci(std::cout, tl::TwoLinkArm(arm), control::seedLqrWeights());
+      std::cout << "# Nyquist (seed figure 5)\n";
+      control::writeNyquist(std::cout, tl::TwoLinkArm(arm));
+      const control::TwoLinkSeedRuns runs = control::runTwoLinkSeedScenarios(arm);
+      std::cout << "# the seed's numbers beside the model's\n";
+      control::writeSeedComparison(std::cout, control::seedComparison(arm, runs));
+      std::cout << "# the seed's claims\n";
+      control::writeSeedClaims(std::cout, control::seedClaims(arm, runs));
+      return 0;
+    }
     if (o.rigGap) {
       RigGapSettings settings;
       if (o.elementsGiven) settings.arm.elementCount = o.arm.elementCount;

@@ -119,6 +119,12 @@ void QuickReport::thePageLinksEveryFigureAndEveryDataFile() const {
   EXPECT_NE(page.find("seed 000 figure 13"), std::string::npos);
   EXPECT_NE(page.find("flexarm sweep "), std::string::npos);
   EXPECT_NE(page.find("flexarm run "), std::string::npos);
+  // The two-link section: seed 002's figures 4 and 5, the fit and the seed's numbers beside the model's.
+  EXPECT_NE(page.find("seed 002 figure 4"), std::string::npos);
+  EXPECT_NE(page.find("seed 002 figure 5"), std::string::npos);
+  EXPECT_NE(page.find("flexarm-model --two-link-seed"), std::string::npos);
+  for (const char* table : {"two_link_seed_fit", "two_link_seed_numbers", "two_link_seed_claims"})
+    EXPECT_NE(page.find(std::string("<h3 id=\"") + table + "\">"), std::string::npos) << table;
 }
 
 void QuickReport::theSingleElementFrequenciesAreTheModelLibrarys() const {

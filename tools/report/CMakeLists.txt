@@ -18,7 +18,7 @@ add_library(flexarm_report STATIC
   two_link_section.cpp
   report_command.cpp)
 target_include_directories(flexarm_report PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(flexarm_report PUBLIC flexarm_sweep flexarm_control flexarm_model PRIVATE flexarm_warnings)
+target_link_libraries(flexarm_report PUBLIC flexarm_sweep flexarm_control flexarm_two_link_control flexarm_model PRIVATE flexarm_warnings)
 
 # The script sits beside the program, where `flexarm report` looks for it.
 configure_file(plot_report.py ${PROJECT_BINARY_DIR}/tools/plot_report.py COPYONLY)
