@@ -70,32 +70,42 @@ double simulatedResidual(const tl::TwoLinkArm& arm, const TwoLinkComputedTorqueD
 }
 
 TEST(TwoLinkComputedTorque, BoundedBrakingKeepsEachLinksResidualVibrationUnderItsBound) {
-  const tl::TwoLinkArm arm{tl::TwoLinkParameters{}};
-  TwoLinkComputedTorqueSpecification spec;
-  spec.move << 0.5, 0.5;             // both joints the same way: link 2's base turns by 1 rad
-  spec.uncontrolledDuration = 0.9;
-  spec.vibrationBound << 2e-4, 2e-4;  // tight enough to bind on this arm
-  const TwoLinkComputedTorqueDesign d = designTwoLinkComputedTorque(arm, spec);
-  for (int link = 1; link <= 2; ++link) {
-    const double simulated = simulatedResidual(arm, d, link);
-    EXPECT_LE(d.residualAmplitude(link - 1), spec.vibrationBound(link - 1));
-    EXPECT_NEAR(simulated, d.residualAmplitude(link - 1), 0.02 * spec.vibrationBound(link - 1)) << link;
+  // Both shipped sets; docs/two_link.md quotes the aluminium-strip arm's figures (printed first).
+  for (const tl::TwoLinkParameters& p : {tl::aluminiumStripArm(), tl::TwoLinkParameters{}}) {
+    const tl::TwoLinkArm arm{p};
+    TwoLinkComputedTorqueSpecification spec;
+    spec.move << 0.5, 0.5;             // both joints the same way: link 2's base turns by 1 rad
+    spec.uncontrolledDuration = 0.9;
+    // Tight enough to bind: 0.2 mm on the strip arm (docs/two_link.md); on the fitted arm, whose
+    // uncontrolled residual is some 100 times larger, a third of that residual.
+    spec.boundBraking = false;
+    const double unbounded = designTwoLinkComputedTorque(arm, spec).residualAmplitude(0);
+    spec.boundBraking = true;
+    const double bound = p == tl::aluminiumStripArm() ? 2e-4 : unbounded / 3;
+    spec.vibrationBound << bound, bound;
+    const TwoLinkComputedTorqueDesign d = designTwoLinkComputedTorque(arm, spec);
+    for (int link = 1; link <= 2; ++link) {
+      const double simulated = simulatedResidual(arm, d, link);
+      EXPECT_LE(d.residualAmplitude(link - 1), spec.vibrationBound(link - 1));
+      EXPECT_NEAR(simulated, d.residualAmplitude(link - 1), 0.02 * spec.vibrationBound(link - 1)) << link;
+    }
+    spec.boundBraking = false;
+    const TwoLinkComputedTorqueDesign free = designTwoLinkComputedTorque(arm, spec);
+    std::cout << "free residual " << free.residualAmplitude.transpose() * 1e3 << " mm in " << free.moves[0].duration()
+              << " s; bounded " << d.residualAmplitude.transpose() * 1e3 << " mm in " << d.moves[0].duration() << ", "
+              << d.moves[1].duration() << " s\n";
+    EXPECT_NEAR(free.moves[0].duration(), 0.9, 1e-12);
+    EXPECT_GT(free.residualAmplitude(0), spec.vibrationBound(0));  // the bound binds
+    EXPECT_GT(d.moves[0].duration(), free.moves[0].duration());
+    EXPECT_LT(d.moves[0].brakingMagnitude, free.moves[0].brakingMagnitude);
+    EXPECT_EQ(d.moves[0].accelerationMagnitude, free.moves[0].accelerationMagnitude);  // acceleration intact
   }
-  spec.boundBraking = false;
-  const TwoLinkComputedTorqueDesign free = designTwoLinkComputedTorque(arm, spec);
-  std::cout << "free residual " << free.residualAmplitude.transpose() * 1e3 << " mm in " << free.moves[0].duration()
-            << " s; bounded " << d.residualAmplitude.transpose() * 1e3 << " mm in " << d.moves[0].duration() << ", "
-            << d.moves[1].duration() << " s\n";
-  EXPECT_NEAR(free.moves[0].duration(), 0.9, 1e-12);
-  EXPECT_GT(free.residualAmplitude(0), spec.vibrationBound(0));  // the bound binds
-  EXPECT_GT(d.moves[0].duration(), free.moves[0].duration());
-  EXPECT_LT(d.moves[0].brakingMagnitude, free.moves[0].brakingMagnitude);
-  EXPECT_EQ(d.moves[0].accelerationMagnitude, free.moves[0].accelerationMagnitude);  // acceleration intact
 }
 
 TEST(TwoLinkComputedTorque, SeedManoeuvreRotationTimesAreReported) {
-  // Seed 4.2.2: 30 deg in 1.18 s uncontrolled; bounds 24 mm and 8 mm. Printed for docs/two_link.md.
-  const tl::TwoLinkArm arm{tl::TwoLinkParameters{}};
+  // Seed 4.2.2: 30 deg in 1.18 s uncontrolled; bounds 24 mm and 8 mm. Printed for docs/two_link.md, on
+  // the aluminium-strip arm (the fitted arm's: tests/master/two_link_scenarios_test.cpp).
+  const tl::TwoLinkArm arm{tl::aluminiumStripArm()};
   TwoLinkComputedTorqueSpecification spec;
   const TwoLinkComputedTorqueDesign d = designTwoLinkComputedTorque(arm, spec);
   spec.boundBraking = false;
@@ -112,7 +122,7 @@ TEST(TwoLinkComputedTorque, TheDecoupledArmUnderTheTorqueReachesItsTargets) {
   // Eq 60 is the exact inverse of the decoupled arm's rigid motion: open loop, it arrives. RK4 on
   // the arm's own derivative with the torque of every stage; checked at the end of the move (the
   // arm held against gravity is open-loop unstable, so no longer).
-  tl::TwoLinkParameters p;
+  tl::TwoLinkParameters p = tl::aluminiumStripArm();  // a bound of 0.2 mm binds on it and can be met
   p.formulation = tl::Formulation::Decoupled;
   const tl::TwoLinkArm arm(p);
   TwoLinkComputedTorqueSpecification spec;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
 
 #include "fmu_test_support.hpp"
 #include "model/two_link/arm.hpp"
@@ -102,16 +103,23 @@ TEST(TwoLinkPlantFmu, CalculatedParametersAreTheClosedFormsInInitializationMode)
   plant.enterInitializationMode();
   plant.setReal(vr(d, "payloadMass"), 0.0);
   plant.setReal(vr(d, "actuatorMass"), 0.0);
-  // Link 2 without payload: the bare clamped-free beam, f1 = 1.8751^2 sqrt(EI / (rho A l^4)) / 2 pi.
-  const double ei = 70e9 * 0.04 * std::pow(0.004, 3) / 12.0, rhoA = 2700.0 * 0.04 * 0.004, l = 0.5;
-  const double beam = std::sqrt(ei / (rhoA * std::pow(l, 4))) / (2.0 * std::numbers::pi);
-  EXPECT_NEAR(plant.getReal(vr(d, "link2Frequency[1]")), 1.87510406871 * 1.87510406871 * beam, 1e-9);
-  EXPECT_NEAR(plant.getReal(vr(d, "link2Frequency[2]")), 4.69409113297 * 4.69409113297 * beam, 1e-8);
-  // Eq 34 with m_t = 0 and eq 35 with link 2 as link 1's only tip load.
-  const double g = 9.81, m = rhoA * l;
-  EXPECT_NEAR(plant.getReal(vr(d, "link2StaticTipDeflection")), -l * l * l * g / (2 * ei) * (m / 4), 1e-15);
-  EXPECT_NEAR(plant.getReal(vr(d, "link1StaticTipDeflection")), -l * l * l * g / (2 * ei) * (m / 4 + 2 * m / 3),
-              1e-15);
+  // Both shipped sets: the start values (the fitted arm) and the aluminium strip's 70 GPa.
+  for (const auto& [e1, e2] : {std::pair{tl::kSeedLink1YoungsModulus, tl::kSeedLink2YoungsModulus},
+                               std::pair{70e9, 70e9}}) {
+    plant.setReal(vr(d, "link1YoungsModulus"), e1);
+    plant.setReal(vr(d, "link2YoungsModulus"), e2);
+    // Link 2 without payload: the bare clamped-free beam, f1 = 1.8751^2 sqrt(EI / (rho A l^4)) / 2 pi.
+    const double i = 0.04 * std::pow(0.004, 3) / 12.0, rhoA = 2700.0 * 0.04 * 0.004, l = 0.5;
+    const double ei1 = e1 * i, ei2 = e2 * i;
+    const double beam = std::sqrt(ei2 / (rhoA * std::pow(l, 4))) / (2.0 * std::numbers::pi);
+    EXPECT_NEAR(plant.getReal(vr(d, "link2Frequency[1]")), 1.87510406871 * 1.87510406871 * beam, 1e-9);
+    EXPECT_NEAR(plant.getReal(vr(d, "link2Frequency[2]")), 4.69409113297 * 4.69409113297 * beam, 1e-8);
+    // Eq 34 with m_t = 0 and eq 35 with link 2 as link 1's only tip load.
+    const double g = 9.81, m = rhoA * l;
+    EXPECT_NEAR(plant.getReal(vr(d, "link2StaticTipDeflection")), -l * l * l * g / (2 * ei2) * (m / 4), 1e-14);
+    EXPECT_NEAR(plant.getReal(vr(d, "link1StaticTipDeflection")), -l * l * l * g / (2 * ei1) * (m / 4 + 2 * m / 3),
+                1e-14);
+  }
   plant.setInteger(vr(d, "modeCount"), 2);
   EXPECT_EQ(plant.getReal(vr(d, "link1Frequency[3]")), 0.0);
   plant.exitInitializationMode();
