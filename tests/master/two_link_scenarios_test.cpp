@@ -160,10 +160,13 @@ TEST(TwoLinkScenarios, TheSeedsBoundsDoNotBindOnEitherArmSoOpenLoopAndComputedTo
     ASSERT_LT(unbounded.residualAmplitude(0), 24e-3);
     ASSERT_LT(unbounded.residualAmplitude(1), 8e-3);
   }
-  const Csv open = runScenario("two_link_open_loop.ssd");
-  const Csv bounded = runScenario("two_link_computed_torque.ssd");
-  EXPECT_EQ(open.values("plant.jointAngle[1]"), bounded.values("plant.jointAngle[1]"));
-  EXPECT_EQ(open.values("plant.tipDeflection[1]"), bounded.values("plant.tipDeflection[1]"));
+  // The loops each scenario run equals (the tests above): the same to the last bit.
+  const control::TwoLinkSeedRuns& runs = fittedRuns();
+  ASSERT_EQ(runs.openLoop.time.size(), runs.computedTorque.time.size());
+  for (std::size_t k = 0; k < runs.openLoop.time.size(); ++k) {
+    ASSERT_EQ(runs.openLoop.theta[k], runs.computedTorque.theta[k]) << k;
+    ASSERT_EQ(runs.openLoop.tipDeflection[k], runs.computedTorque.tipDeflection[k]) << k;
+  }
 }
 
 TEST(TwoLinkScenarios, LqrOnTheFittedArmEqualsTheLibraries) {
