@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <iostream>
 #include <numbers>
+#include <optional>
 #include <utility>
 
 #include "controllers/two_link_seed_comparison.hpp"
@@ -66,12 +67,17 @@ control::TwoLinkSeedTrace directLoop(control::TwoLinkSeedController controller,
   return control::runTwoLinkSeedLoop(plant, tl::TwoLinkParameters{}, options);
 }
 
-// The three loops on the fitted arm, run once for the equality tests and the seed comparison.
-const control::TwoLinkSeedRuns& fittedRuns() {
-  static const control::TwoLinkSeedRuns runs{directLoop(control::TwoLinkSeedController::OpenLoop),
-                                             directLoop(control::TwoLinkSeedController::ComputedTorque),
-                                             directLoop(control::TwoLinkSeedController::Lqr)};
-  return runs;
+// The loops on the fitted arm, each run once per process and only when a test asks for it (ctest runs
+// every test in its own process; each loop costs about as much as a scenario run).
+const control::TwoLinkSeedTrace& fittedLoop(control::TwoLinkSeedController controller) {
+  static std::array<std::optional<control::TwoLinkSeedTrace>, 3> loops;
+  auto& loop = loops[static_cast<std::size_t>(controller)];
+  if (!loop) loop = directLoop(controller);
+  return *loop;
+}
+control::TwoLinkSeedRuns fittedRuns() {
+  return {fittedLoop(control::TwoLinkSeedController::OpenLoop),
+          fittedLoop(control::TwoLinkSeedController::ComputedTorque), fittedLoop(control::TwoLinkSeedController::Lqr)};
 }
 
 void expectEqualsDirect(const Csv& csv, const control::TwoLinkSeedTrace& direct) {
@@ -139,13 +145,13 @@ void expectFittedFigures(const Csv& csv, double final1Deg, double final2Deg, dou
 TEST(TwoLinkScenarios, OpenLoopOnTheFittedArmEqualsTheLibraries) {
   const Csv csv = runScenario("two_link_open_loop.ssd");
   expectFittedFigures(csv, 29.204, -28.153, 8.405, 11.424);
-  expectEqualsDirect(csv, fittedRuns().openLoop);
+  expectEqualsDirect(csv, fittedLoop(control::TwoLinkSeedController::OpenLoop));
 }
 
 TEST(TwoLinkScenarios, ComputedTorqueOnTheFittedArmEqualsTheLibraries) {
   const Csv csv = runScenario("two_link_computed_torque.ssd");
   expectFittedFigures(csv, 29.204, -28.153, 8.405, 11.424);
-  expectEqualsDirect(csv, fittedRuns().computedTorque);
+  expectEqualsDirect(csv, fittedLoop(control::TwoLinkSeedController::ComputedTorque));
 }
 
 TEST(TwoLinkScenarios, TheSeedsBoundsDoNotBindOnEitherArmSoOpenLoopAndComputedTorqueAreTheSame) {
@@ -161,18 +167,19 @@ TEST(TwoLinkScenarios, TheSeedsBoundsDoNotBindOnEitherArmSoOpenLoopAndComputedTo
     ASSERT_LT(unbounded.residualAmplitude(1), 8e-3);
   }
   // The loops each scenario run equals (the tests above): the same to the last bit.
-  const control::TwoLinkSeedRuns& runs = fittedRuns();
-  ASSERT_EQ(runs.openLoop.time.size(), runs.computedTorque.time.size());
-  for (std::size_t k = 0; k < runs.openLoop.time.size(); ++k) {
-    ASSERT_EQ(runs.openLoop.theta[k], runs.computedTorque.theta[k]) << k;
-    ASSERT_EQ(runs.openLoop.tipDeflection[k], runs.computedTorque.tipDeflection[k]) << k;
+  const control::TwoLinkSeedTrace& open = fittedLoop(control::TwoLinkSeedController::OpenLoop);
+  const control::TwoLinkSeedTrace& bounded = fittedLoop(control::TwoLinkSeedController::ComputedTorque);
+  ASSERT_EQ(open.time.size(), bounded.time.size());
+  for (std::size_t k = 0; k < open.time.size(); ++k) {
+    ASSERT_EQ(open.theta[k], bounded.theta[k]) << k;
+    ASSERT_EQ(open.tipDeflection[k], bounded.tipDeflection[k]) << k;
   }
 }
 
 TEST(TwoLinkScenarios, LqrOnTheFittedArmEqualsTheLibraries) {
   const Csv csv = runScenario("two_link_lqr.ssd");
   printFigures(csv);
-  expectEqualsDirect(csv, fittedRuns().lqr);
+  expectEqualsDirect(csv, fittedLoop(control::TwoLinkSeedController::Lqr));
   // The LQR acts: the joint torques differ from the computed-torque controller's feed-forward.
   const auto applied = csv.values("plant.torque[1]"), feedforward = csv.values("controller.torque[1]");
   double largest = 0;
@@ -194,7 +201,7 @@ TEST(TwoLinkScenarios, TheAluminiumArmParameterSetReachesTheTargetsAndEqualsTheL
 // Seed 002's results beside the model's on the fitted arm (controllers/two_link_seed_comparison.hpp,
 // docs/two_link.md "The seed's results"), from the same loops: the seed's numbers as computed, at the
 // precision the docs print (a regression guard), and its qualitative claims.
-TEST(TwoLinkScenarios, TheSeedsNumbersAsTheDocsPrintThem) {
+TEST(TwoLinkScenarios, TheSeedsNumbersAndClaimsAsTheDocsPrintThem) {
   const std::vector<control::SeedComparisonRow> rows = control::seedComparison(tl::TwoLinkParameters{}, fittedRuns());
   control::writeSeedComparison(std::cout, rows);
   // The model's values: rotations (s), the LQR's relative decay shifts, the first phases (deg, s; NaN: none).
@@ -203,9 +210,8 @@ TEST(TwoLinkScenarios, TheSeedsNumbersAsTheDocsPrintThem) {
   for (std::size_t i = 0; i < std::size(expected); ++i)
     EXPECT_NEAR(rows[i].model, expected[i], 1e-3 * std::abs(expected[i]) + 1e-7) << rows[i].quantity;
   for (std::size_t i = 8; i < 12; ++i) EXPECT_TRUE(std::isnan(rows[i].model)) << rows[i].quantity << " " << rows[i].model;
-}
 
-TEST(TwoLinkScenarios, TheSeedsClaimsOnTheFittedArm) {
+  // The seed's qualitative claims on the same runs.
   const std::vector<control::SeedClaim> claims = control::seedClaims(tl::TwoLinkParameters{}, fittedRuns());
   control::writeSeedClaims(std::cout, claims);
   ASSERT_EQ(claims.size(), 11u);
