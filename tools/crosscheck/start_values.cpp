@@ -23,8 +23,9 @@ model::ArmParameters flexibleArmStartValues() {
 
 model::two_link::TwoLinkParameters twoLinkArmStartValues() {
   model::two_link::TwoLinkParameters p;
-  p.link1 = {0.5, 40e-3, 4e-3, 70e9, 2700.0, 26e9, 0.5};
-  p.link2 = {0.5, 40e-3, 4e-3, 70e9, 2700.0, 26e9, 0.5};
+  // The arm fitted to seed 002's poles (docs/two_link.md): the strip with E and c_j fitted per link.
+  p.link1 = {0.5, 40e-3, 4e-3, 14.415e9, 2700.0, 26e9, 2.0852};
+  p.link2 = {0.5, 40e-3, 4e-3, 3.0592e9, 2700.0, 26e9, 0.76466};
   p.hub1Inertia = 0.02;
   p.actuatorMass = 0.4;
   p.actuatorInertia = 2.5e-4;
