@@ -74,23 +74,33 @@ Eigen::Vector2d TwoLinkComputedTorqueDesign::torque(const model::two_link::TwoLi
 }
 
 double residualTipAmplitude(const model::two_link::TwoLinkArm& arm, int link, const std::array<JointMove, 2>& moves) {
-  // The jumps of the base's angular acceleration: link 1 turns with joint 1, link 2 with both.
-  std::vector<std::pair<double, double>> jumps;  // (time, jump)
-  auto add = [&](const JointMove& m) {
-    const double s = m.angle < 0.0 ? -1.0 : 1.0;
-    jumps.push_back({m.start, s * m.accelerationMagnitude});
-    jumps.push_back({m.start + m.accelerationDuration, -s * (m.accelerationMagnitude + m.brakingMagnitude)});
-    jumps.push_back({m.start + m.duration(), s * m.brakingMagnitude});
+  // The jumps of the base's angular acceleration (link 1 turns with joint 1, link 2 with both) and, for
+  // link 2, of the elbow's acceleration across it, l1 theta1'' (at theta2 = 0, the subsystems' design
+  // pose; the decoupled formulation of model/two_link/arm.cpp has l1 theta1'' cos theta2 and a centripetal
+  // term, which vanishes at rest).
+  struct Jump {
+    double time, rotation, translation;
   };
-  add(moves[0]);
-  if (link == 2) add(moves[1]);
+  std::vector<Jump> jumps;
+  auto add = [&](const JointMove& m, double rotation, double translation) {
+    const double s = m.angle < 0.0 ? -1.0 : 1.0;
+    jumps.push_back({m.start, rotation * s * m.accelerationMagnitude, translation * s * m.accelerationMagnitude});
+    const double middle = -s * (m.accelerationMagnitude + m.brakingMagnitude);
+    jumps.push_back({m.start + m.accelerationDuration, rotation * middle, translation * middle});
+    jumps.push_back({m.start + m.duration(), rotation * s * m.brakingMagnitude, translation * s * m.brakingMagnitude});
+  };
+  const double elbow = link == 2 ? arm.parameters().link1.length : 0.0;
+  add(moves[0], 1.0, elbow);
+  if (link == 2) add(moves[1], 1.0, 0.0);
   const model::two_link::LinkModes& modes = arm.modes(link);
   double amplitude = 0.0;
   for (int i = 0; i < modes.count; ++i) {
     const double w = modes.frequency(i);
     std::complex<double> sum = 0.0;
-    for (const auto& [time, jump] : jumps) sum += jump * std::exp(std::complex<double>(0.0, -w * time));
-    amplitude += std::abs(modes.rotationCoupling(i) / modes.modalMass(i)) / (w * w) * std::abs(sum);
+    for (const Jump& jump : jumps)
+      sum += (modes.rotationCoupling(i) * jump.rotation + modes.translationCoupling(i) * jump.translation) *
+             std::exp(std::complex<double>(0.0, -w * jump.time));
+    amplitude += std::abs(sum) / (modes.modalMass(i) * w * w);
   }
   return amplitude;
 }

@@ -34,7 +34,7 @@ constexpr std::uint32_t kJointAngle1 = 50, kJointAngle2 = 51, kJointVelocity1 = 
 constexpr std::uint32_t kFrequency = 70;  // 70..72 link 1, 73..75 link 2
 constexpr std::uint32_t kStatic1 = 76, kStatic2 = 77, kHolding1 = 78, kHolding2 = 79;
 // Integer / Enumeration space.
-constexpr std::uint32_t kModeCount = 1, kFormulation = 2, kMaxSolverSteps = 3;
+constexpr std::uint32_t kModeCount = 1, kFormulation = 2, kMaxSolverSteps = 3, kTipLoad = 4;
 // Boolean space.
 constexpr std::uint32_t kShearCorrection = 1;
 }  // namespace vr
@@ -64,7 +64,7 @@ void addLink(std::vector<Entry>& table, int link, std::uint32_t base, double V::
 const std::vector<std::string> kStructure = {
     "link1Length", "link1Width", "link1Thickness", "link1YoungsModulus", "link1Density", "link2Length",
     "link2Width", "link2Thickness", "link2YoungsModulus", "link2Density", "actuatorMass", "payloadMass",
-    "gravity", "modeCount", "formulation", "shearCorrection", "link1ShearModulus", "link2ShearModulus"};
+    "gravity", "modeCount", "formulation", "shearCorrection", "link1ShearModulus", "link2ShearModulus", "tipLoad"};
 
 std::vector<std::string> with(std::vector<std::string> names, std::vector<std::string> more) {
   names.insert(names.end(), more.begin(), more.end());
@@ -97,6 +97,9 @@ const VariableTable<V>& twoLinkTable() {
     t.push_back(variable("formulation", vr::kFormulation, &V::formulation).parameter()
                     .enumeration("flexarm.Formulation").range(1, 2)
                     .describe("decoupled: seed 002 eqs 33, 52-59; coupled: one Lagrangian over angles and modes"));
+    t.push_back(variable("tipLoad", vr::kTipLoad, &V::tipLoad).parameter().enumeration("flexarm.TipLoad").range(1, 2)
+                    .describe("The tip condition of each link's modes: pointMass, seed 002 eq 42; rigidBody, the loads "
+                              "beyond the tip as a rigid body with its first moment and rotary inertia"));
     t.push_back(variable("shearCorrection", vr::kShearCorrection, &V::shearCorrection).parameter()
                     .describe("Lower the modal frequencies by shear deformation (seed 002 eqs 23-30)"));
     t.push_back(variable("relativeTolerance", vr::kRelativeTolerance, &V::relativeTolerance).parameter()
@@ -145,9 +148,10 @@ const VariableTable<V>& twoLinkTable() {
       const int link = 1 + i / 3, mode = 1 + i % 3;
       const std::string name = "link" + std::to_string(link) + "Frequency[" + std::to_string(mode) + "]";
       t.push_back(variable(name, vr::kFrequency + static_cast<std::uint32_t>(i), frequencies[i])
-                      .calculatedParameter().unit("Hz").dependsOn(kStructure)
+                      .calculatedParameter().unit("Hz")
+                      .dependsOn(with(kStructure, {"actuatorInertia", "hub2Inertia", "payloadInertia"}))
                       .describe("Natural frequency of mode " + std::to_string(mode) + " of link " + std::to_string(link) +
-                                " with its tip load (seed 002 eqs 16, 42, 43; 0 beyond modeCount)"));
+                                " clamped under its tip load (seed 002 eqs 16, 42, 43 and tipLoad; 0 beyond modeCount)"));
     }
     t.push_back(variable("link1StaticTipDeflection", vr::kStatic1, &V::link1StaticTipDeflection)
                     .calculatedParameter().unit("m", "mm").dependsOn(kStructure)
@@ -169,9 +173,11 @@ const VariableTable<V>& twoLinkTable() {
 const char* kDocumentation = R"(<h2>Model</h2>
 <p>A two-flexible-link arm in the vertical plane (Morris &amp; Madani 1995, seed 002): joint 1 at the origin,
 link 1, motor 2 at the elbow, link 2, payload at the tip; gravity along -y. Each link is an aluminium strip
-bending in the vertical plane, described by <code>modeCount</code> assumed modes: clamped-free shapes corrected
-for the tip load each link carries (link 1: motor 2, link 2 and the payload, eq 42), normalised to a unit tip
-deflection, with modal masses, stiffnesses and damping of eqs 39, 42 and 43.</p>
+bending in the vertical plane, described by <code>modeCount</code> assumed modes: the shapes of the link clamped
+at its joint under the load it carries at its tip (link 1: motor 2, link 2 and the payload), normalised to a unit
+tip deflection, with modal masses, stiffnesses and damping of eqs 39, 42 and 43. <code>tipLoad = rigidBody</code>
+takes that load as one rigid body with joint 2 held (its mass, first moment and rotary inertia about the tip:
+link 2 turns with link 1's tip slope); <code>pointMass</code> as the point mass of eq 42.</p>
 <p><code>formulation = coupled</code>: one Lagrangian over the joint angles and modal coordinates, with the full
 inertia coupling between rigid and elastic motion and the slope at link 1's tip turning link 2 (De Luca and
 Siciliano 1991). <code>decoupled</code>: the seed's model, rigid Lagrange-Euler motion (eq 33) with each link's
@@ -195,7 +201,12 @@ md::ModelInfo twoLinkInfo(const std::vector<md::VariableDeclaration>& declaratio
   formulation.type = md::VariableType::Enumeration;
   formulation.items = {{"decoupled", 1, "seed 002 eqs 33 and 52-59"},
                        {"coupled", 2, "one Lagrangian over joint angles and modal coordinates"}};
-  info.typeDefinitions = {formulation};
+  md::SimpleType tipLoad;
+  tipLoad.name = "flexarm.TipLoad";
+  tipLoad.type = md::VariableType::Enumeration;
+  tipLoad.items = {{"pointMass", 1, "seed 002 eq 42: a point mass at each link's tip"},
+                   {"rigidBody", 2, "the loads beyond each tip as a rigid body: mass, first moment, rotary inertia"}};
+  info.typeDefinitions = {formulation, tipLoad};
   return info;
 }
 
@@ -227,6 +238,7 @@ tl::TwoLinkParameters TwoLinkPlantSlave::armParameters() const {
   p.modeCount = vars_.modeCount;
   p.formulation = vars_.formulation == 1 ? tl::Formulation::Decoupled : tl::Formulation::Coupled;
   p.shearCorrection = vars_.shearCorrection;
+  p.tipLoad = vars_.tipLoad == 1 ? tl::TipLoad::PointMass : tl::TipLoad::RigidBody;
   return p;
 }
 

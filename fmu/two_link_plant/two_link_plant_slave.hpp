@@ -24,6 +24,7 @@ struct TwoLinkPlantVariables {
   double payloadMass = 0.1, payloadInertia = 0.0, gravity = 9.81;
   std::int32_t modeCount = 3;
   std::int32_t formulation = 2;  // 1 decoupled (seed eqs 52-59), 2 coupled
+  std::int32_t tipLoad = 2;      // 1 point mass (seed eq 42), 2 rigid body (TwoLinkParameters::tipLoad)
   bool shearCorrection = false;
   double relativeTolerance = 1e-8, absoluteTolerance = 1e-10;
   std::int32_t maxSolverSteps = 500000;

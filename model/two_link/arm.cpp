@@ -28,8 +28,8 @@ TwoLinkArm::TwoLinkArm(const TwoLinkParameters& parameters) : parameters_(parame
   parameters_.validate();
   const int n = parameters_.modeCount;
   const auto& p = parameters_;
-  modes1_ = computeLinkModes(p.link1, p.link1TipMass(), n, p.shearCorrection);  // seed eq 42
-  modes2_ = computeLinkModes(p.link2, p.link2TipMass(), n, p.shearCorrection);
+  modes1_ = computeLinkModes(p.link1, p.link1TipBody(), n, p.shearCorrection);  // seed eq 42, refined
+  modes2_ = computeLinkModes(p.link2, p.link2TipBody(), n, p.shearCorrection);
   auto particles = [&](const LinkParameters& link, const LinkModes& modes, double tipMass) {
     std::vector<Particle> out;
     const QuadratureRule rule = gaussLegendre(kQuadraturePoints, 0.0, link.length);
@@ -141,14 +141,19 @@ void TwoLinkArm::decoupledDerivative(const Eigen::Ref<const Eigen::VectorXd>& st
   // Each link's modes, seed eq 52: q'' + (c_j/m_ij) q' + omega_ij^2 q = b_ij tau_j, with the torque
   // taken as the one that turns the link's base, b_ij tau_j = -(sigma_ij / m_ij) alpha_j'' (the
   // seed's b = -phi(l)/k of eq 44 is not dimensionally a gain on a torque). Link 2's base turns with
-  // theta1'' + theta2'' (seed eq 50 drives it by tau1 + tau2).
+  // theta1'' + theta2'' and, carried by link 1's tip (seed eq 50 drives it by tau1 + tau2), moves
+  // across link 2 with the rigid elbow's acceleration l1 theta1'' cos theta2 + l1 theta1'^2 sin theta2,
+  // which drives its modes through P_i2 = int rho A phi + M phi(l) (link_modes.hpp).
   const Eigen::Vector2d baseAcceleration(thetaDDot(0), thetaDDot(0) + thetaDDot(1));
+  const double l1 = parameters_.link1.length, w1 = qDot(0);
+  const double elbowAcross = l1 * (thetaDDot(0) * std::cos(q(1)) + w1 * w1 * std::sin(q(1)));
   const Eigen::VectorXd elastic = elasticForce(q, qDot);
   stateDot.head(size) = qDot;
   stateDot.segment(size, 2) = thetaDDot;
   stateDot.segment(size + 2, n) =
       (-modes1_.rotationCoupling * baseAcceleration(0) - elastic.segment(2, n)).cwiseQuotient(modes1_.modalMass);
-  stateDot.segment(size + 2 + n, n) = (-modes2_.rotationCoupling * baseAcceleration(1) - elastic.segment(2 + n, n))
+  stateDot.segment(size + 2 + n, n) = (-modes2_.rotationCoupling * baseAcceleration(1) -
+                                       modes2_.translationCoupling * elbowAcross - elastic.segment(2 + n, n))
                                           .cwiseQuotient(modes2_.modalMass);
 }
 

@@ -46,8 +46,23 @@ void TwoLinkParameters::validate() const {
     msg << "TwoLinkParameters.modeCount = " << modeCount << " is out of range: allowed 1 <= modeCount <= 4";
     throw Error(ErrorCode::InvalidArgument, msg.str());
   }
+  if (tipLoad != TipLoad::PointMass && tipLoad != TipLoad::RigidBody)
+    throw Error(ErrorCode::InvalidArgument, "TwoLinkParameters.tipLoad is unknown: allowed pointMass, rigidBody");
   if (formulation != Formulation::Decoupled && formulation != Formulation::Coupled)
     throw Error(ErrorCode::InvalidArgument, "TwoLinkParameters.formulation is unknown: allowed decoupled, coupled");
+}
+
+TipBody TwoLinkParameters::link1TipBody() const {
+  if (tipLoad == TipLoad::PointMass) return {.mass = link1TipMass()};
+  const double l2 = link2.length, m2 = link2.mass();
+  return {.mass = link1TipMass(),
+          .firstMoment = 0.5 * m2 * l2 + payloadMass * l2,
+          .inertia = actuatorInertia + hub2Inertia + payloadInertia + m2 * l2 * l2 / 3.0 + payloadMass * l2 * l2};
+}
+
+TipBody TwoLinkParameters::link2TipBody() const {
+  if (tipLoad == TipLoad::PointMass) return {.mass = link2TipMass()};
+  return {.mass = payloadMass, .inertia = payloadInertia};
 }
 
 TwoLinkParameters aluminiumStripArm() {

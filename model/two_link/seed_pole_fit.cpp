@@ -64,8 +64,8 @@ double& parameterValue(TwoLinkParameters& arm, SeedFitParameter parameter) {
 std::vector<std::complex<double>> subsystemPoles(const TwoLinkParameters& arm, int link) {
   if (link != 1 && link != 2) throw Error(ErrorCode::InvalidArgument, "subsystemPoles: link must be 1 or 2");
   const LinkParameters& p = link == 1 ? arm.link1 : arm.link2;
-  const double tipMass = link == 1 ? arm.link1TipMass() : arm.link2TipMass();
-  const LinkModes modes = computeLinkModes(p, tipMass, arm.modeCount, arm.shearCorrection);
+  const LinkModes modes =
+      computeLinkModes(p, link == 1 ? arm.link1TipBody() : arm.link2TipBody(), arm.modeCount, arm.shearCorrection);
   std::vector<std::complex<double>> poles;
   for (int i = 0; i < modes.count; ++i) {
     const double rate = p.dampingCoefficient / modes.modalMass(i),

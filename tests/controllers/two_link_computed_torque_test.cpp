@@ -33,8 +33,9 @@ TEST(TwoLinkComputedTorque, AJointMoveTurnsByItsAngleAndStops) {
   EXPECT_NEAR(m.accelerationDuration * 2.0, m.brakingDuration * 0.5, 1e-12);  // a T_a = b T_b
 }
 
-// The residual tip vibration of link 1's undamped modes under the design's base acceleration,
-// by RK4 on q'' + w^2 q = -(sigma/m) alpha'' (the design's closed form is not used).
+// The residual tip vibration of a link's undamped modes under the design's base acceleration, by RK4
+// on q'' + w^2 q = -(sigma alpha'' + P a) / m, alpha'' the base's angular acceleration and a = l1 theta1''
+// its acceleration across link 2 (the design's closed form is not used).
 double simulatedResidual(const tl::TwoLinkArm& arm, const TwoLinkComputedTorqueDesign& d, int link) {
   const tl::LinkModes& modes = arm.modes(link);
   const int n = modes.count;
@@ -43,13 +44,15 @@ double simulatedResidual(const tl::TwoLinkArm& arm, const TwoLinkComputedTorqueD
     const Eigen::Vector2d a = d.desiredAcceleration(t);
     return link == 1 ? a(0) : a(0) + a(1);
   };
+  auto across = [&](double t) { return link == 1 ? 0.0 : arm.parameters().link1.length * d.desiredAcceleration(t)(0); };
   const double h = 2e-5, end = d.moves[0].start + std::max(d.moves[0].duration(), d.moves[1].duration());
   double t = 0.0;
   auto accel = [&](double time, const Eigen::VectorXd& x) {
     Eigen::VectorXd a(n);
     for (int i = 0; i < n; ++i)
       a(i) = -modes.frequency(i) * modes.frequency(i) * x(i) -
-             modes.rotationCoupling(i) / modes.modalMass(i) * base(time);
+             (modes.rotationCoupling(i) * base(time) + modes.translationCoupling(i) * across(time)) /
+                 modes.modalMass(i);
     return a;
   };
   while (t < end + 0.5) {
@@ -76,14 +79,13 @@ TEST(TwoLinkComputedTorque, BoundedBrakingKeepsEachLinksResidualVibrationUnderIt
     TwoLinkComputedTorqueSpecification spec;
     spec.move << 0.5, 0.5;             // both joints the same way: link 2's base turns by 1 rad
     spec.uncontrolledDuration = 0.9;
-    // Tight enough to bind: 0.2 mm on both links of the strip arm (docs/two_link.md); on the fitted
-    // arm, whose uncontrolled residuals are some 100 times larger, a third of link 1's on link 1 (link
-    // 2's cannot then be brought under a third of its own by braking joint 2 down to a / 100).
+    // Tight enough to bind on either arm: a third of link 1's uncontrolled residual on link 1. Link 2
+    // is left free: its base is carried by link 1's tip (l1 theta1''), which braking joint 2 does not
+    // reach, so a third of its own cannot be met by braking joint 2 down to a / 100.
     spec.boundBraking = false;
     const double unbounded = designTwoLinkComputedTorque(arm, spec).residualAmplitude(0);
     spec.boundBraking = true;
-    if (p == tl::aluminiumStripArm()) spec.vibrationBound << 2e-4, 2e-4;
-    else spec.vibrationBound << unbounded / 3, 1.0;
+    spec.vibrationBound << unbounded / 3, 1.0;
     const TwoLinkComputedTorqueDesign d = designTwoLinkComputedTorque(arm, spec);
     for (int link = 1; link <= 2; ++link) {
       const double simulated = simulatedResidual(arm, d, link);
@@ -123,14 +125,18 @@ TEST(TwoLinkComputedTorque, TheDecoupledArmUnderTheTorqueReachesItsTargets) {
   // Eq 60 is the exact inverse of the decoupled arm's rigid motion: open loop, it arrives. RK4 on
   // the arm's own derivative with the torque of every stage; checked at the end of the move (the
   // arm held against gravity is open-loop unstable, so no longer).
-  tl::TwoLinkParameters p = tl::aluminiumStripArm();  // a bound of 0.2 mm binds on it and can be met
+  tl::TwoLinkParameters p = tl::aluminiumStripArm();
   p.formulation = tl::Formulation::Decoupled;
   const tl::TwoLinkArm arm(p);
   TwoLinkComputedTorqueSpecification spec;
   spec.move << 0.5, 0.5;
   spec.uncontrolledDuration = 0.9;
-  spec.vibrationBound << 2e-4, 2e-4;
+  spec.boundBraking = false;
+  const double unbounded = designTwoLinkComputedTorque(arm, spec).residualAmplitude(0);
+  spec.boundBraking = true;
+  spec.vibrationBound << unbounded / 3, 1.0;  // binds on link 1 and can be met (the test above)
   const TwoLinkComputedTorqueDesign d = designTwoLinkComputedTorque(arm, spec);
+  ASSERT_GT(d.moves[0].duration(), 0.9);  // the braking is bounded
   const double end = spec.moveStart + std::max(d.moves[0].duration(), d.moves[1].duration());
   Eigen::VectorXd x = arm.equilibriumState(spec.start);
   const double h = 1e-4;

@@ -33,8 +33,8 @@ std::vector<std::complex<double>> eigenPoles(const tl::TwoLinkParameters& p, int
 // The residuals docs/two_link.md prints for the default arm: ln(model / seed)
 // of the imaginary and of the real part, link 1 modes 1-3 then link 2 modes
 // 1-3.
-constexpr double kFrequencyResidual[2][3] = {{-0.0527, 1.1571, 1.4619}, {-0.0206, 0.4661, 0.7249}};
-constexpr double kDecayResidual[2][3] = {{0.1935, -4.0522, -6.0804}, {0.1119, -2.3343, -4.1095}};
+constexpr double kFrequencyResidual[2][3] = {{-0.0164, 0.2240, 1.2002}, {-0.0206, 0.4661, 0.7249}};
+constexpr double kDecayResidual[2][3] = {{0.0204, -0.0292, -2.8776}, {0.1119, -2.3343, -4.1095}};
 
 }  // namespace
 

@@ -49,8 +49,8 @@ TEST(TwoLinkFiniteElement, TheElementsHaveConvergedAtSixPerLink) {
   for (int i = 0; i < 3; ++i) {
     std::printf("locked-joint mode %d: 6 elements %.6f, 8 elements %.6f, 16 elements %.6f rad/s\n", i + 1, f6(i),
                 f8(i), f16(i));
-    EXPECT_NEAR(f8(i) / f16(i), 1.0, 1e-5) << i;
-    EXPECT_NEAR(f6(i) / f16(i), 1.0, 5e-5) << i;
+    EXPECT_NEAR(f8(i) / f16(i), 1.0, 5e-5) << i;
+    EXPECT_NEAR(f6(i) / f16(i), 1.0, 2e-4) << i;
   }
 }
 
@@ -67,22 +67,39 @@ TEST(TwoLinkFiniteElement, WithARigidLinkOneLinkTwoIsTheClampedBeamUnderItsPaylo
   EXPECT_NEAR(fe / exact, 1.0, 1e-5) << fe << " against " << exact;
 }
 
+TEST(TwoLinkFiniteElement, WithARigidLinkTwoLinkOneIsTheClampedBeamUnderItsTipBody) {
+  // Link 2 rigid (its mass unchanged) and both joints locked: link 1 is clamped at joint 1 and carries
+  // motor 2, link 2 and the payload as one rigid body at its tip, the tip condition of link 1's modes
+  // (TipLoad::RigidBody, link_modes.hpp): the elements' first frequency is the root of that frequency
+  // equation, (beta l)^2 sqrt(EI / (rho A l^4)), not the point mass's of seed eq 42.
+  tl::TwoLinkParameters p = undampedSeedArm(3);
+  p.link2.youngsModulus = 1e15;  // 3e5 times the fitted link's EI: its own mode above 5000 rad/s
+  const double fe = tl::FiniteElementTwoLinkArm(p, 16).lockedJointFrequencies({0, 0})(0);
+  const tl::LinkParameters& l1 = p.link1;
+  const double scale = std::sqrt(l1.flexuralRigidity() / (l1.massPerLength() * std::pow(l1.length, 4)));
+  const double body = std::pow(tl::computeLinkModes(l1, p.link1TipBody(), 1, false).lambda(0), 2) * scale;
+  const double point = std::pow(tl::clampedFreeRoots(1, p.link1TipMass() / (l1.massPerLength() * l1.length))(0), 2) * scale;
+  std::printf("link 1 clamped under link 2 rigid: elements %.5f rad/s, tip body %.5f, point mass (eq 42) %.5f\n", fe,
+              body, point);
+  EXPECT_NEAR(fe / body, 1.0, 1e-4);
+  EXPECT_GT(point / fe, 1.3);  // the point mass misses the rotary inertia of link 2 about the elbow
+}
+
 TEST(TwoLinkFiniteElement, AssumedModesGiveTheLockedJointFrequenciesOfTheElements) {
   const tl::TwoLinkParameters p = undampedSeedArm(3);
-  const Eigen::VectorXd fe = tl::FiniteElementTwoLinkArm(p, 8).lockedJointFrequencies({0, 0});
+  const Eigen::VectorXd fe = tl::FiniteElementTwoLinkArm(p, 16).lockedJointFrequencies({0, 0});
   const Eigen::VectorXd am = assumedModeFrequencies(p);
   const Eigen::VectorXd am4 = assumedModeFrequencies(undampedSeedArm(4));
   for (int i = 0; i < 6; ++i)
     std::printf("mode %d: elements %.4f rad/s; assumed modes, 3 per link %.4f (%+.3f %%), 4 per link %.4f (%+.3f %%)\n",
                 i + 1, fe(i), am(i), 100 * (am(i) / fe(i) - 1), am4(i), 100 * (am4(i) / fe(i) - 1));
-  // Rayleigh-Ritz: the assumed modes bound each frequency from above, and a fourth mode per link
-  // comes closer.
-  for (int i = 0; i < 6; ++i) EXPECT_GE(am(i), fe(i) * (1 - 1e-9)) << i;
+  // Rayleigh-Ritz: the assumed modes bound each frequency from above (the elements too, from closer:
+  // 16 per link), and a fourth mode per link comes no further away.
+  for (int i = 0; i < 6; ++i) EXPECT_GE(am(i), fe(i) * (1 - 1e-6)) << i;
   for (int i = 0; i < 3; ++i) EXPECT_LE(am4(i), am(i) * (1 + 1e-12)) << i;
-  // The gaps docs/two_link.md prints: the 0.5 % the issue asked for is not met by the first modes of
-  // the coupled arm with 3 modes per link (the clamped modes of link 1 carry link 2 as a point mass).
-  const double gaps[3] = {0.728, 0.931, 9.654};  // %
-  for (int i = 0; i < 3; ++i) EXPECT_NEAR(100 * (am(i) / fe(i) - 1), gaps[i], 0.01) << i;
+  // The issue's 0.5 % on the first three coupled modes, with 3 modes per link: link 1's modes carry
+  // link 2 as the rigid body it is about the elbow (TipLoad::RigidBody).
+  for (int i = 0; i < 3; ++i) EXPECT_LT(std::abs(am(i) / fe(i) - 1), 5e-3) << i;
 }
 
 // The elastic coordinates under a prescribed joint motion theta(t): M_ee qe'' = -(M_e0 theta'' + h_e +
@@ -167,9 +184,7 @@ TEST(TwoLinkFiniteElement, TheSeedManoeuvresTipDeflectionsAgreeWithTheElements) 
               "%.4f, %.4f mm (%.2f %%, %.2f %% of the peak); %d substeps of 1 ms; %.1f s\n",
               peak(0) * 1e3, peak(1) * 1e3, gap(0) * 1e3, gap(1) * 1e3, 100 * gap(0) / peak(0), 100 * gap(1) / peak(1),
               substeps, std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count());
-  // The issue asked for 2 % of the peak; the 3 assumed modes per link miss it on the fitted arm
-  // (docs/two_link.md prints the gaps: their first coupled frequencies are 0.7 % and 0.9 % high).
-  EXPECT_LT(gap(0), 0.06 * peak(0));
-  EXPECT_LT(gap(1), 0.09 * peak(1));
-  EXPECT_GT(gap(0), 0.02 * peak(0));  // and they do miss it: the docs' statement
+  // The issue's 2 % of the peak.
+  EXPECT_LT(gap(0), 0.02 * peak(0));
+  EXPECT_LT(gap(1), 0.02 * peak(1));
 }

@@ -24,7 +24,7 @@ model::ArmParameters flexibleArmStartValues() {
 model::two_link::TwoLinkParameters twoLinkArmStartValues() {
   model::two_link::TwoLinkParameters p;
   // The arm fitted to seed 002's poles (docs/two_link.md): the strip with E and c_j fitted per link.
-  p.link1 = {0.5, 40e-3, 4e-3, 14.415e9, 2700.0, 26e9, 2.0852};
+  p.link1 = {0.5, 40e-3, 4e-3, 38.663e9, 2700.0, 26e9, 4.6530};
   p.link2 = {0.5, 40e-3, 4e-3, 3.0592e9, 2700.0, 26e9, 0.76466};
   p.hub1Inertia = 0.02;
   p.actuatorMass = 0.4;
@@ -36,6 +36,7 @@ model::two_link::TwoLinkParameters twoLinkArmStartValues() {
   p.modeCount = 3;
   p.formulation = model::two_link::Formulation::Coupled;
   p.shearCorrection = false;
+  p.tipLoad = model::two_link::TipLoad::RigidBody;
   return p;
 }
 
