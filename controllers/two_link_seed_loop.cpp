@@ -5,7 +5,7 @@
 #include "common/error.hpp"
 #include "controllers/sampled_design.hpp"
 #include "model/two_link/arm.hpp"
-#include "model/two_link/cvode_stepper.hpp"
+#include "model/two_link/stepper.hpp"
 
 namespace flexarm::control {
 
@@ -47,7 +47,7 @@ TwoLinkSeedTrace runTwoLinkSeedLoop(const tl::TwoLinkParameters& plant, const tl
     estimate[i] = Eigen::VectorXd::Zero(s.A.rows());
   }
 
-  tl::TwoLinkCvodeStepper stepper(arm, options.cvode);
+  const auto stepper = tl::makeTwoLinkStepper(options.solver, arm, options.cvode);
   Eigen::VectorXd x = arm.equilibriumState(spec.start);
   const Eigen::Index n = arm.coordinateCount();
   const auto steps = static_cast<long>(std::llround(options.endTime / options.step));
@@ -80,7 +80,7 @@ TwoLinkSeedTrace runTwoLinkSeedLoop(const tl::TwoLinkParameters& plant, const tl
     out.torque.push_back(torque);
     out.feedforward.push_back(feedforward);
     if (k == steps) break;
-    stepper.advance(x, torque, options.step);
+    stepper->advance(x, torque, options.step);
   }
   return out;
 }

@@ -13,6 +13,7 @@
 #include "controllers/two_link_lqr.hpp"
 #include "model/stepper.hpp"
 #include "model/two_link/parameters.hpp"
+#include "model/two_link/stepper.hpp"
 
 namespace flexarm::control {
 
@@ -34,6 +35,7 @@ struct TwoLinkSeedLoopOptions {
   TwoLinkLqrWeights weights;                                      // the LQR FMU's defaults
   double step = 1e-3;                                             // s
   double endTime = 3.0;                                           // s
+  model::two_link::TwoLinkSolver solver = model::two_link::TwoLinkSolver::Exponential;  // the TwoLinkArm FMU's
   model::CvodeOptions cvode{1e-8, 1e-10, 500000, 5};              // the TwoLinkArm FMU's tolerances
 };
 

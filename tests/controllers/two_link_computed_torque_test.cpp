@@ -78,14 +78,15 @@ TEST(TwoLinkComputedTorque, BoundedBrakingKeepsEachLinksResidualVibrationUnderIt
     const tl::TwoLinkArm arm{p};
     TwoLinkComputedTorqueSpecification spec;
     spec.move << 0.5, 0.5;             // both joints the same way: link 2's base turns by 1 rad
-    spec.uncontrolledDuration = 0.9;
-    // Tight enough to bind on either arm: a third of link 1's uncontrolled residual on link 1. Link 2
-    // is left free: its base is carried by link 1's tip (l1 theta1''), which braking joint 2 does not
-    // reach, so a third of its own cannot be met by braking joint 2 down to a / 100.
+    spec.uncontrolledDuration = 0.6;
+    // Tight enough to bind on either arm: 70 % of link 1's uncontrolled residual on link 1, in 0.6 s,
+    // where the symmetric move's braking does not already cancel what its acceleration excites. Link
+    // 2 is left free: its base is carried by link 1's tip (l1 theta1''), which braking joint 2 does not
+    // reach.
     spec.boundBraking = false;
     const double unbounded = designTwoLinkComputedTorque(arm, spec).residualAmplitude(0);
     spec.boundBraking = true;
-    spec.vibrationBound << unbounded / 3, 1.0;
+    spec.vibrationBound << 0.7 * unbounded, 1.0;
     const TwoLinkComputedTorqueDesign d = designTwoLinkComputedTorque(arm, spec);
     for (int link = 1; link <= 2; ++link) {
       const double simulated = simulatedResidual(arm, d, link);
@@ -97,7 +98,7 @@ TEST(TwoLinkComputedTorque, BoundedBrakingKeepsEachLinksResidualVibrationUnderIt
     std::cout << "free residual " << free.residualAmplitude.transpose() * 1e3 << " mm in " << free.moves[0].duration()
               << " s; bounded " << d.residualAmplitude.transpose() * 1e3 << " mm in " << d.moves[0].duration() << ", "
               << d.moves[1].duration() << " s\n";
-    EXPECT_NEAR(free.moves[0].duration(), 0.9, 1e-12);
+    EXPECT_NEAR(free.moves[0].duration(), 0.6, 1e-12);
     EXPECT_GT(free.residualAmplitude(0), spec.vibrationBound(0));  // the bound binds
     EXPECT_GT(d.moves[0].duration(), free.moves[0].duration());
     EXPECT_LT(d.moves[0].brakingMagnitude, free.moves[0].brakingMagnitude);
@@ -130,13 +131,13 @@ TEST(TwoLinkComputedTorque, TheDecoupledArmUnderTheTorqueReachesItsTargets) {
   const tl::TwoLinkArm arm(p);
   TwoLinkComputedTorqueSpecification spec;
   spec.move << 0.5, 0.5;
-  spec.uncontrolledDuration = 0.9;
+  spec.uncontrolledDuration = 0.6;
   spec.boundBraking = false;
   const double unbounded = designTwoLinkComputedTorque(arm, spec).residualAmplitude(0);
   spec.boundBraking = true;
-  spec.vibrationBound << unbounded / 3, 1.0;  // binds on link 1 and can be met (the test above)
+  spec.vibrationBound << 0.7 * unbounded, 1.0;  // binds on link 1 and can be met (the test above)
   const TwoLinkComputedTorqueDesign d = designTwoLinkComputedTorque(arm, spec);
-  ASSERT_GT(d.moves[0].duration(), 0.9);  // the braking is bounded
+  ASSERT_GT(d.moves[0].duration(), 0.6);  // the braking is bounded
   const double end = spec.moveStart + std::max(d.moves[0].duration(), d.moves[1].duration());
   Eigen::VectorXd x = arm.equilibriumState(spec.start);
   const double h = 1e-4;

@@ -129,9 +129,9 @@ void expectAluminiumTargetsReached(const Csv& csv) {
   EXPECT_LT(residual(csv, "plant.tipDeflection[2]", 1.5), 8e-3);
 }
 
-// The fitted arm sags 140 and 103 mm (its first modes are the seed's 1.6 Hz): the same weak PD
-// leaves the joints 0.8 and 1.9 deg short, and link 2's residual vibration is over the seed's 8 mm
-// (docs/two_link.md "The seed's results" explains both). Asserted as the docs print them.
+// The fitted arm sags 54 and 112 mm (its subsystems' first modes are the seed's 1.6 Hz): the same weak
+// PD leaves the joints 0.40 and 0.37 deg short (docs/two_link.md "Scenarios"). Asserted as the docs
+// print them.
 void expectFittedFigures(const Csv& csv, double final1Deg, double final2Deg, double residual1Mm, double residual2Mm) {
   printFigures(csv);
   EXPECT_NEAR(csv.values("plant.jointAngle[1]").back() / kDegree, final1Deg, 0.01);
@@ -144,13 +144,13 @@ void expectFittedFigures(const Csv& csv, double final1Deg, double final2Deg, dou
 
 TEST(TwoLinkScenarios, OpenLoopOnTheFittedArmEqualsTheLibraries) {
   const Csv csv = runScenario("two_link_open_loop.ssd");
-  expectFittedFigures(csv, 29.204, -28.153, 8.405, 11.424);
+  expectFittedFigures(csv, 29.596, -29.630, 1.676, 5.964);
   expectEqualsDirect(csv, fittedLoop(control::TwoLinkSeedController::OpenLoop));
 }
 
 TEST(TwoLinkScenarios, ComputedTorqueOnTheFittedArmEqualsTheLibraries) {
   const Csv csv = runScenario("two_link_computed_torque.ssd");
-  expectFittedFigures(csv, 29.204, -28.153, 8.405, 11.424);
+  expectFittedFigures(csv, 29.596, -29.630, 1.676, 5.964);
   expectEqualsDirect(csv, fittedLoop(control::TwoLinkSeedController::ComputedTorque));
 }
 
@@ -205,7 +205,7 @@ TEST(TwoLinkScenarios, TheSeedsNumbersAndClaimsAsTheDocsPrintThem) {
   const std::vector<control::SeedComparisonRow> rows = control::seedComparison(tl::TwoLinkParameters{}, fittedRuns());
   control::writeSeedComparison(std::cout, rows);
   // The model's values: rotations (s), the LQR's relative decay shifts, the first phases (deg, s; NaN: none).
-  const double expected[] = {1.18, 1.18, 1.18, 1.18, 0.1705, 7.88e-05, 1.447, 0.003678};
+  const double expected[] = {1.18, 1.18, 1.18, 1.18, 0.1497, 4.138e-05, 1.447, 0.003678};
   ASSERT_EQ(rows.size(), 12u);
   for (std::size_t i = 0; i < std::size(expected); ++i)
     EXPECT_NEAR(rows[i].model, expected[i], 1e-3 * std::abs(expected[i]) + 1e-7) << rows[i].quantity;
@@ -217,21 +217,22 @@ TEST(TwoLinkScenarios, TheSeedsNumbersAndClaimsAsTheDocsPrintThem) {
   ASSERT_EQ(claims.size(), 11u);
   // Those the model reproduces.
   EXPECT_TRUE(claims[3].holds()) << claims[3].claim;   // link 1's residual under 24 mm
+  EXPECT_TRUE(claims[7].holds()) << claims[7].claim;   // link 2's residual under 8 mm
   EXPECT_TRUE(claims[10].holds()) << claims[10].claim;  // LQR ahead of computed torque over the first 0.6 s
   // Those it does not, as the numbers docs/two_link.md explains: the bounds do not bind (rotations
-  // stay 1.18 s, the two runs are the same), link 2 vibrates over 8 mm on the coupled plant, the LQR
-  // adds 12 % to the residuals and leaves the feed-forward's peak torque.
+  // stay 1.18 s, the two runs are the same), the LQR adds 24 % and 36 % to the residuals and leaves the
+  // feed-forward's peak torque (joint 2's equal to 5 digits).
   const std::array<std::pair<double, double>, 11> values{{{1.18, 1.18},
                                                           {1.18, 1.18},
-                                                          {8.4052e-3, 8.4052e-3},
-                                                          {8.4052e-3, 24e-3},
-                                                          {9.4035e-3, 8.4052e-3},
-                                                          {5.5555, 5.5548},
-                                                          {11.424e-3, 11.424e-3},
-                                                          {11.424e-3, 8e-3},
-                                                          {12.827e-3, 11.424e-3},
-                                                          {1.0202, 1.0202},
-                                                          {4.3307, 4.3508}}};
+                                                          {1.6756e-3, 1.6756e-3},
+                                                          {1.6756e-3, 24e-3},
+                                                          {2.0813e-3, 1.6756e-3},
+                                                          {5.4920, 5.4888},
+                                                          {5.9636e-3, 5.9636e-3},
+                                                          {5.9636e-3, 8e-3},
+                                                          {8.1215e-3, 5.9636e-3},
+                                                          {1.0602, 1.0602},
+                                                          {4.8049, 4.8235}}};
   for (std::size_t i = 0; i < claims.size(); ++i) {
     EXPECT_NEAR(claims[i].leftValue, values[i].first, 1e-4 * std::abs(values[i].first)) << claims[i].claim;
     EXPECT_NEAR(claims[i].rightValue, values[i].second, 1e-4 * std::abs(values[i].second)) << claims[i].claim;

@@ -73,7 +73,9 @@ TEST(TwoLinkFiniteElement, WithARigidLinkTwoLinkOneIsTheClampedBeamUnderItsTipBo
   // (TipLoad::RigidBody, link_modes.hpp): the elements' first frequency is the root of that frequency
   // equation, (beta l)^2 sqrt(EI / (rho A l^4)), not the point mass's of seed eq 42.
   tl::TwoLinkParameters p = undampedSeedArm(3);
-  p.link2.youngsModulus = 1e15;  // 3e5 times the fitted link's EI: its own mode above 5000 rad/s
+  p.link2.youngsModulus = 1e13;  // and ten times as deep at a tenth of the density: the same mass,
+  p.link2.thickness *= 10;       // 3e6 times the fitted link's EI, its own mode above 10^4 rad/s
+  p.link2.density /= 10;
   const double fe = tl::FiniteElementTwoLinkArm(p, 16).lockedJointFrequencies({0, 0})(0);
   const tl::LinkParameters& l1 = p.link1;
   const double scale = std::sqrt(l1.flexuralRigidity() / (l1.massPerLength() * std::pow(l1.length, 4)));

@@ -70,7 +70,6 @@ void checkComponents(const SystemStructure& structure, ProblemList& problems) {
     }
   }
   checkUniqueConnectorNames(structure.systemConnectors, "the system", problems);
-  checkUniqueParameterNames(structure.systemParameterBindings, "the system", problems);
   for (const Component& component : structure.components) {
     const std::string owner = "component '" + component.name + "'";
     checkUniqueConnectorNames(component.connectors, owner, problems);
@@ -113,7 +112,7 @@ void checkConnections(const SystemStructure& structure, ProblemList& problems) {
                    "output of the system");
     }
     if (start != nullptr && end != nullptr && start->type && end->type &&
-        *start->type != *end->type) {
+        !typesFit(*start->type, *end->type)) {
       problems.add("connection '" + toString(connection) + "' connects " +
                    std::string(toString(*start->type)) + " to " +
                    std::string(toString(*end->type)));
