@@ -3,6 +3,7 @@
 #include <cmath>
 #include <complex>
 #include <sstream>
+#include <utility>
 #include <vector>
 
 #include "common/error.hpp"
@@ -78,27 +79,36 @@ double residualTipAmplitude(const model::two_link::TwoLinkArm& arm, int link, co
   // link 2, of the elbow's acceleration across it, l1 theta1'' (at theta2 = 0, the subsystems' design
   // pose; the decoupled formulation of model/two_link/arm.cpp has l1 theta1'' cos theta2 and a centripetal
   // term, which vanishes at rest).
+  // For link 1, joint 2 turns the body beyond its tip (link 2 and the payload) relative to link 1:
+  // theta2'' drives link 1's modes by rho_i theta2'' (link_modes.hpp; in the seed's move joint 2 turns
+  // back what joint 1 turns, so that body's rotation, which sigma_i assumes, largely cancels).
   struct Jump {
-    double time, rotation, translation;
+    double time, rotation, translation, tipRotation;
   };
   std::vector<Jump> jumps;
-  auto add = [&](const JointMove& m, double rotation, double translation) {
+  auto add = [&](const JointMove& m, double rotation, double translation, double tipRotation) {
     const double s = m.angle < 0.0 ? -1.0 : 1.0;
-    jumps.push_back({m.start, rotation * s * m.accelerationMagnitude, translation * s * m.accelerationMagnitude});
-    const double middle = -s * (m.accelerationMagnitude + m.brakingMagnitude);
-    jumps.push_back({m.start + m.accelerationDuration, rotation * middle, translation * middle});
-    jumps.push_back({m.start + m.duration(), rotation * s * m.brakingMagnitude, translation * s * m.brakingMagnitude});
+    for (const auto& [time, jump] : {std::pair{m.start, s * m.accelerationMagnitude},
+                                     std::pair{m.start + m.accelerationDuration,
+                                               -s * (m.accelerationMagnitude + m.brakingMagnitude)},
+                                     std::pair{m.start + m.duration(), s * m.brakingMagnitude}})
+      jumps.push_back({time, rotation * jump, translation * jump, tipRotation * jump});
   };
-  const double elbow = link == 2 ? arm.parameters().link1.length : 0.0;
-  add(moves[0], 1.0, elbow);
-  if (link == 2) add(moves[1], 1.0, 0.0);
+  if (link == 1) {
+    add(moves[0], 1.0, 0.0, 0.0);
+    add(moves[1], 0.0, 0.0, 1.0);
+  } else {
+    add(moves[0], 1.0, arm.parameters().link1.length, 0.0);
+    add(moves[1], 1.0, 0.0, 0.0);
+  }
   const model::two_link::LinkModes& modes = arm.modes(link);
   double amplitude = 0.0;
   for (int i = 0; i < modes.count; ++i) {
     const double w = modes.frequency(i);
     std::complex<double> sum = 0.0;
     for (const Jump& jump : jumps)
-      sum += (modes.rotationCoupling(i) * jump.rotation + modes.translationCoupling(i) * jump.translation) *
+      sum += (modes.rotationCoupling(i) * jump.rotation + modes.translationCoupling(i) * jump.translation +
+              modes.tipRotationCoupling(i) * jump.tipRotation) *
              std::exp(std::complex<double>(0.0, -w * jump.time));
     amplitude += std::abs(sum) / (modes.modalMass(i) * w * w);
   }

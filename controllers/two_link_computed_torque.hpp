@@ -6,9 +6,10 @@
 //   tau = D(theta_d) thetaDDot_d + h(theta_d, thetaDot_d) + c(theta_d).
 //
 // The bound is evaluated on each link's flexible subsystem (two_link_subsystem.hpp), undamped:
-// mode i obeys q_i'' + omega_i^2 q_i = -(sigma_i alpha'' + P_i a) / m_i with alpha the absolute angle of
-// the link's base (theta1 for link 1, theta1 + theta2 for link 2) and a the acceleration of the base
-// across the link (0 for link 1; l1 theta1'' for link 2, carried by link 1's tip). For
+// mode i obeys q_i'' + omega_i^2 q_i = -(sigma_i alpha'' + P_i a + rho_i beta'') / m_i with alpha the
+// absolute angle of the link's base (theta1 for link 1, theta1 + theta2 for link 2), a the acceleration
+// of the base across the link (0 for link 1; l1 theta1'' for link 2, carried by link 1's tip) and beta''
+// the turn of the body beyond the tip relative to the link (theta2'' for link 1, 0 for link 2). For
 // piecewise-constant accelerations with jumps (d_k of alpha'', e_k of a) at t_k that end at zero, the
 // free vibration left has the tip amplitude
 //   A = sum_i |sum_k (sigma_i d_k + P_i e_k) exp(-i omega_i t_k)| / (m_i omega_i^2),

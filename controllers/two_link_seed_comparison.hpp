@@ -14,7 +14,7 @@ namespace flexarm::control {
 
 // mu = 2 per dm^2 of tip deflection and eta = sqrt 2 per (N m)^2: of the decimal units of length the one in
 // which the seed's weights move link 1's first pole as the seed's do (-1.12 -> -1.29, +15 % in the decay
-// rate; here -1.359 -> -1.591, +17 %; in metres +0.2 %, in centimetres +411 %), docs/two_link.md. In SI: mu =
+// rate; here -1.1431 -> -1.3143, +15.0 %), docs/two_link.md. In SI: mu =
 // 200 /m^2.
 TwoLinkLqrWeights seedLqrWeights();
 

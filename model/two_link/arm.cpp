@@ -78,8 +78,10 @@ void TwoLinkArm::decoupledDerivative(const Eigen::Ref<const Eigen::VectorXd>& st
   const Eigen::VectorXd elastic = elasticForce(q, qDot);
   stateDot.head(size) = qDot;
   stateDot.segment(size, 2) = thetaDDot;
-  stateDot.segment(size + 2, n) =
-      (-modes1_.rotationCoupling * baseAcceleration(0) - elastic.segment(2, n)).cwiseQuotient(modes1_.modalMass);
+  // Joint 2 turns the body beyond link 1's tip relative to it (rho_i1 theta2'', link_modes.hpp).
+  stateDot.segment(size + 2, n) = (-modes1_.rotationCoupling * baseAcceleration(0) -
+                                   modes1_.tipRotationCoupling * thetaDDot(1) - elastic.segment(2, n))
+                                      .cwiseQuotient(modes1_.modalMass);
   stateDot.segment(size + 2 + n, n) = (-modes2_.rotationCoupling * baseAcceleration(1) -
                                        modes2_.translationCoupling * elbowAcross - elastic.segment(2 + n, n))
                                           .cwiseQuotient(modes2_.modalMass);

@@ -135,6 +135,7 @@ LinkModes computeLinkModes(const LinkParameters& link, const TipBody& tip, int c
   modes.rotationCoupling = (tip.mass * l + tip.firstMoment) * Eigen::VectorXd::Ones(count) +
                            (tip.firstMoment * l + tip.inertia) * tipSlope;
   modes.translationCoupling = tip.mass * Eigen::VectorXd::Ones(count) + tip.firstMoment * tipSlope;
+  modes.tipRotationCoupling = tip.firstMoment * Eigen::VectorXd::Ones(count) + tip.inertia * tipSlope;
   for (std::size_t k = 0; k < rule.nodes.size(); ++k) {
     const double x = rule.nodes[k], w = rule.weights[k];
     const Eigen::VectorXd phi = modes.shape(x), phi2 = modes.curvature(x);

@@ -27,6 +27,9 @@ struct LinkModes {
   // kg, P_i = int rho A phi dx + M phi(l) + S phi'(l): the same per unit acceleration of the base across
   // the link (a translation, as the elbow gives link 2).
   Eigen::VectorXd translationCoupling;
+  // kg m, rho_i = S + J phi'(l): the part of sigma_i from the tip body's own rotation, which follows the
+  // joint beyond the tip when that joint turns (link 1: theta2'' drives its modes by rho_i theta2'').
+  Eigen::VectorXd tipRotationCoupling;
 
   // phi_i(x), phi_i'(x), phi_i''(x) for all modes at x in [0, l].
   Eigen::VectorXd shape(double x) const;

@@ -34,8 +34,9 @@ TEST(TwoLinkComputedTorque, AJointMoveTurnsByItsAngleAndStops) {
 }
 
 // The residual tip vibration of a link's undamped modes under the design's base acceleration, by RK4
-// on q'' + w^2 q = -(sigma alpha'' + P a) / m, alpha'' the base's angular acceleration and a = l1 theta1''
-// its acceleration across link 2 (the design's closed form is not used).
+// on q'' + w^2 q = -(sigma alpha'' + P a + rho beta'') / m, alpha'' the base's angular acceleration, a =
+// l1 theta1'' its acceleration across link 2 and beta'' = theta2'' the turn of the body beyond link 1's
+// tip (the design's closed form is not used).
 double simulatedResidual(const tl::TwoLinkArm& arm, const TwoLinkComputedTorqueDesign& d, int link) {
   const tl::LinkModes& modes = arm.modes(link);
   const int n = modes.count;
@@ -45,13 +46,15 @@ double simulatedResidual(const tl::TwoLinkArm& arm, const TwoLinkComputedTorqueD
     return link == 1 ? a(0) : a(0) + a(1);
   };
   auto across = [&](double t) { return link == 1 ? 0.0 : arm.parameters().link1.length * d.desiredAcceleration(t)(0); };
+  auto beyond = [&](double t) { return link == 1 ? d.desiredAcceleration(t)(1) : 0.0; };
   const double h = 2e-5, end = d.moves[0].start + std::max(d.moves[0].duration(), d.moves[1].duration());
   double t = 0.0;
   auto accel = [&](double time, const Eigen::VectorXd& x) {
     Eigen::VectorXd a(n);
     for (int i = 0; i < n; ++i)
       a(i) = -modes.frequency(i) * modes.frequency(i) * x(i) -
-             (modes.rotationCoupling(i) * base(time) + modes.translationCoupling(i) * across(time)) /
+             (modes.rotationCoupling(i) * base(time) + modes.translationCoupling(i) * across(time) +
+              modes.tipRotationCoupling(i) * beyond(time)) /
                  modes.modalMass(i);
     return a;
   };

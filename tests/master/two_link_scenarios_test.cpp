@@ -163,6 +163,8 @@ TEST(TwoLinkScenarios, TheSeedsBoundsDoNotBindOnEitherArmSoOpenLoopAndComputedTo
     control::TwoLinkComputedTorqueSpecification spec;
     spec.boundBraking = false;
     const control::TwoLinkComputedTorqueDesign unbounded = control::designTwoLinkComputedTorque(arm, spec);
+    std::printf("predicted residual of the uncontrolled move: %.3f mm and %.3f mm\n",
+                unbounded.residualAmplitude(0) * 1e3, unbounded.residualAmplitude(1) * 1e3);
     ASSERT_LT(unbounded.residualAmplitude(0), 24e-3);
     ASSERT_LT(unbounded.residualAmplitude(1), 8e-3);
   }

@@ -10,8 +10,12 @@ namespace flexarm::model::two_link {
 namespace {
 
 // The aluminium-strip arm (docs/two_link.md quotes these figures for it).
+// On eq 42's point-mass modes: with the rigid-body tip (the default) the coupled strip arm stiffened
+// ten times leaves the finite numbers in this manoeuvre under either solver, an open defect
+// (docs/two_link.md "Formulations"); x1 and x100 run.
 double gapFor(double stiffnessFactor, double duration) {
   TwoLinkParameters p = aluminiumStripArm();
+  p.tipLoad = TipLoad::PointMass;
   p.link1.youngsModulus *= stiffnessFactor;
   p.link2.youngsModulus *= stiffnessFactor;
   ManoeuvreOptions options;

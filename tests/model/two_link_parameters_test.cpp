@@ -56,9 +56,9 @@ TEST(TwoLinkParameters, TheDefaultsAreTheAluminiumArmWithTheFittedStiffnessAndDa
   // docs/two_link.md "The seed's arm": only E_j and c_j differ (seed_pole_fit.hpp).
   TwoLinkParameters fitted;
   const TwoLinkParameters strip = aluminiumStripArm();
-  EXPECT_EQ(fitted.link1.youngsModulus, 14.415e9);
+  EXPECT_EQ(fitted.link1.youngsModulus, 38.663e9);
   EXPECT_EQ(fitted.link2.youngsModulus, 3.0592e9);
-  EXPECT_EQ(fitted.link1.dampingCoefficient, 2.0852);
+  EXPECT_EQ(fitted.link1.dampingCoefficient, 4.6530);
   EXPECT_EQ(fitted.link2.dampingCoefficient, 0.76466);
   EXPECT_EQ(strip.link1.youngsModulus, 70e9);
   EXPECT_EQ(strip.link2.dampingCoefficient, 0.5);

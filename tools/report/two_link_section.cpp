@@ -141,9 +141,12 @@ void addSubsystemFigures(const ReportContext& context, Section& section) {
                           cell(r.seed.real(), 3) + " +- " + cell(r.seed.imag(), 5) + "i",
                           cell(r.model.real(), 4) + " +- " + cell(r.model.imag(), 5) + "i", cell(r.frequencyResidual, 4),
                           cell(r.decayResidual, 4), cell(r.weight, 3)});
-  poles.caption = "Free: E and c of each link (E_1 = 14.415 GPa, E_2 = 3.0592 GPa, c_1 = 2.0852 kg/s, c_2 = 0.76466 "
-                  "kg/s); J = " + cell(fit.objective, 5) + ". The first modes are matched within 5 % in frequency and "
-                  "21 % in decay; the higher ones are out of any clamped-free link's reach (docs/two_link.md).";
+  poles.caption = "Free: E and c of each link (E_1 = " + cell(tl::kSeedLink1YoungsModulus / 1e9, 5) +
+                  " GPa, E_2 = " + cell(tl::kSeedLink2YoungsModulus / 1e9, 5) + " GPa, c_1 = " +
+                  cell(tl::kSeedLink1Damping, 5) + " kg/s, c_2 = " + cell(tl::kSeedLink2Damping, 5) +
+                  " kg/s), the loads beyond each tip as a rigid body; J = " + cell(fit.objective, 5) +
+                  ". The first modes are matched within 2 % in frequency and 12 % in decay, link 1's second within "
+                  "25 % and 3 %; the rest are out of any clamped link's reach (docs/two_link.md).";
   section.tables.push_back(poles);
 }
 
