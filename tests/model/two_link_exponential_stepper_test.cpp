@@ -38,8 +38,17 @@ ManoeuvreTrace reference(const TwoLinkParameters& p) {
   return runManoeuvre(p, manoeuvre(TwoLinkSolver::Cvode, 1e-12, 1e-14));
 }
 
+// The arms these figures were measured on: the aluminium strip and the point-mass fit to seed 002's
+// poles, both on eq 42's point-mass modes (the default arm since, TwoLinkParameters{}, is the
+// rigid-body-tip fit of docs/two_link.md).
+TwoLinkParameters pointMassStrip() {
+  TwoLinkParameters p = aluminiumStripArm();
+  p.tipLoad = TipLoad::PointMass;
+  return p;
+}
+
 TEST(TwoLinkExponentialStepper, FollowsTheSeedsManoeuvreWithinTheTargetsOfAReferenceAtRtol1e12) {
-  const TwoLinkParameters p;
+  const TwoLinkParameters p = pointMassStrip();
   const ManoeuvreTrace ref = reference(p);
   const Gaps exponential = largestGaps(runManoeuvre(p, manoeuvre(TwoLinkSolver::Exponential, 1e-8, 1e-10)), ref);
   EXPECT_LT(exponential.angle, 1e-7);
@@ -57,7 +66,7 @@ TEST(TwoLinkExponentialStepper, FollowsTheSeedsManoeuvreWithinTheTargetsOfARefer
 TEST(TwoLinkExponentialStepper, OnTheArmFittedToTheSeedsPolesIsAtLeastAsAccurateAsCvodeAtItsDefaultTolerance) {
   // The strips with each link's stiffness and damping fitted to seed 002's open-loop poles (section
   // 4.2.1; E = 14.415 and 3.0592 GPa, c = 2.0852 and 0.76466 kg/s): first modes near 1.6 Hz.
-  TwoLinkParameters p;
+  TwoLinkParameters p = pointMassStrip();
   p.link1.youngsModulus = 14.415e9;
   p.link2.youngsModulus = 3.0592e9;
   p.link1.dampingCoefficient = 2.0852;
@@ -73,7 +82,7 @@ TEST(TwoLinkExponentialStepper, StepsWhereTheStaticDeflectionsFixedPointDoesNotC
   // The seed-fitted arm under 0.6 kg: at (0, -0.3) rad TwoLinkArm::equilibriumState finds no rest,
   // so the stepper linearises about the first-order sag there; it still follows CVODE through the
   // 0.2 s fall from that pose (to a few millionths of the angles it moves through).
-  TwoLinkParameters p;
+  TwoLinkParameters p = pointMassStrip();
   p.link1.youngsModulus = 14.415e9;
   p.link2.youngsModulus = 3.0592e9;
   p.link1.dampingCoefficient = 2.0852;
