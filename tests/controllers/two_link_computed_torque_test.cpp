@@ -33,8 +33,10 @@ TEST(TwoLinkComputedTorque, AJointMoveTurnsByItsAngleAndStops) {
   EXPECT_NEAR(m.accelerationDuration * 2.0, m.brakingDuration * 0.5, 1e-12);  // a T_a = b T_b
 }
 
-// The residual tip vibration of link 1's undamped modes under the design's base acceleration,
-// by RK4 on q'' + w^2 q = -(sigma/m) alpha'' (the design's closed form is not used).
+// The residual tip vibration of a link's undamped modes under the design's base acceleration, by RK4
+// on q'' + w^2 q = -(sigma alpha'' + P a + rho beta'') / m, alpha'' the base's angular acceleration, a =
+// l1 theta1'' its acceleration across link 2 and beta'' = theta2'' the turn of the body beyond link 1's
+// tip (the design's closed form is not used).
 double simulatedResidual(const tl::TwoLinkArm& arm, const TwoLinkComputedTorqueDesign& d, int link) {
   const tl::LinkModes& modes = arm.modes(link);
   const int n = modes.count;
@@ -43,13 +45,17 @@ double simulatedResidual(const tl::TwoLinkArm& arm, const TwoLinkComputedTorqueD
     const Eigen::Vector2d a = d.desiredAcceleration(t);
     return link == 1 ? a(0) : a(0) + a(1);
   };
+  auto across = [&](double t) { return link == 1 ? 0.0 : arm.parameters().link1.length * d.desiredAcceleration(t)(0); };
+  auto beyond = [&](double t) { return link == 1 ? d.desiredAcceleration(t)(1) : 0.0; };
   const double h = 2e-5, end = d.moves[0].start + std::max(d.moves[0].duration(), d.moves[1].duration());
   double t = 0.0;
   auto accel = [&](double time, const Eigen::VectorXd& x) {
     Eigen::VectorXd a(n);
     for (int i = 0; i < n; ++i)
       a(i) = -modes.frequency(i) * modes.frequency(i) * x(i) -
-             modes.rotationCoupling(i) / modes.modalMass(i) * base(time);
+             (modes.rotationCoupling(i) * base(time) + modes.translationCoupling(i) * across(time) +
+              modes.tipRotationCoupling(i) * beyond(time)) /
+                 modes.modalMass(i);
     return a;
   };
   while (t < end + 0.5) {
@@ -70,32 +76,43 @@ double simulatedResidual(const tl::TwoLinkArm& arm, const TwoLinkComputedTorqueD
 }
 
 TEST(TwoLinkComputedTorque, BoundedBrakingKeepsEachLinksResidualVibrationUnderItsBound) {
-  const tl::TwoLinkArm arm{tl::TwoLinkParameters{}};
-  TwoLinkComputedTorqueSpecification spec;
-  spec.move << 0.5, 0.5;             // both joints the same way: link 2's base turns by 1 rad
-  spec.uncontrolledDuration = 0.9;
-  spec.vibrationBound << 2e-4, 2e-4;  // tight enough to bind on this arm
-  const TwoLinkComputedTorqueDesign d = designTwoLinkComputedTorque(arm, spec);
-  for (int link = 1; link <= 2; ++link) {
-    const double simulated = simulatedResidual(arm, d, link);
-    EXPECT_LE(d.residualAmplitude(link - 1), spec.vibrationBound(link - 1));
-    EXPECT_NEAR(simulated, d.residualAmplitude(link - 1), 0.02 * spec.vibrationBound(link - 1)) << link;
+  // Both shipped sets; docs/two_link.md quotes the aluminium-strip arm's figures (printed first).
+  for (const tl::TwoLinkParameters& p : {tl::aluminiumStripArm(), tl::TwoLinkParameters{}}) {
+    const tl::TwoLinkArm arm{p};
+    TwoLinkComputedTorqueSpecification spec;
+    spec.move << 0.5, 0.5;             // both joints the same way: link 2's base turns by 1 rad
+    spec.uncontrolledDuration = 0.6;
+    // Tight enough to bind on either arm: 70 % of link 1's uncontrolled residual on link 1, in 0.6 s,
+    // where the symmetric move's braking does not already cancel what its acceleration excites. Link
+    // 2 is left free: its base is carried by link 1's tip (l1 theta1''), which braking joint 2 does not
+    // reach.
+    spec.boundBraking = false;
+    const double unbounded = designTwoLinkComputedTorque(arm, spec).residualAmplitude(0);
+    spec.boundBraking = true;
+    spec.vibrationBound << 0.7 * unbounded, 1.0;
+    const TwoLinkComputedTorqueDesign d = designTwoLinkComputedTorque(arm, spec);
+    for (int link = 1; link <= 2; ++link) {
+      const double simulated = simulatedResidual(arm, d, link);
+      EXPECT_LE(d.residualAmplitude(link - 1), spec.vibrationBound(link - 1));
+      EXPECT_NEAR(simulated, d.residualAmplitude(link - 1), 0.02 * spec.vibrationBound(link - 1)) << link;
+    }
+    spec.boundBraking = false;
+    const TwoLinkComputedTorqueDesign free = designTwoLinkComputedTorque(arm, spec);
+    std::cout << "free residual " << free.residualAmplitude.transpose() * 1e3 << " mm in " << free.moves[0].duration()
+              << " s; bounded " << d.residualAmplitude.transpose() * 1e3 << " mm in " << d.moves[0].duration() << ", "
+              << d.moves[1].duration() << " s\n";
+    EXPECT_NEAR(free.moves[0].duration(), 0.6, 1e-12);
+    EXPECT_GT(free.residualAmplitude(0), spec.vibrationBound(0));  // the bound binds
+    EXPECT_GT(d.moves[0].duration(), free.moves[0].duration());
+    EXPECT_LT(d.moves[0].brakingMagnitude, free.moves[0].brakingMagnitude);
+    EXPECT_EQ(d.moves[0].accelerationMagnitude, free.moves[0].accelerationMagnitude);  // acceleration intact
   }
-  spec.boundBraking = false;
-  const TwoLinkComputedTorqueDesign free = designTwoLinkComputedTorque(arm, spec);
-  std::cout << "free residual " << free.residualAmplitude.transpose() * 1e3 << " mm in " << free.moves[0].duration()
-            << " s; bounded " << d.residualAmplitude.transpose() * 1e3 << " mm in " << d.moves[0].duration() << ", "
-            << d.moves[1].duration() << " s\n";
-  EXPECT_NEAR(free.moves[0].duration(), 0.9, 1e-12);
-  EXPECT_GT(free.residualAmplitude(0), spec.vibrationBound(0));  // the bound binds
-  EXPECT_GT(d.moves[0].duration(), free.moves[0].duration());
-  EXPECT_LT(d.moves[0].brakingMagnitude, free.moves[0].brakingMagnitude);
-  EXPECT_EQ(d.moves[0].accelerationMagnitude, free.moves[0].accelerationMagnitude);  // acceleration intact
 }
 
 TEST(TwoLinkComputedTorque, SeedManoeuvreRotationTimesAreReported) {
-  // Seed 4.2.2: 30 deg in 1.18 s uncontrolled; bounds 24 mm and 8 mm. Printed for docs/two_link.md.
-  const tl::TwoLinkArm arm{tl::TwoLinkParameters{}};
+  // Seed 4.2.2: 30 deg in 1.18 s uncontrolled; bounds 24 mm and 8 mm. Printed for docs/two_link.md, on
+  // the aluminium-strip arm (the fitted arm's: tests/master/two_link_scenarios_test.cpp).
+  const tl::TwoLinkArm arm{tl::aluminiumStripArm()};
   TwoLinkComputedTorqueSpecification spec;
   const TwoLinkComputedTorqueDesign d = designTwoLinkComputedTorque(arm, spec);
   spec.boundBraking = false;
@@ -112,14 +129,18 @@ TEST(TwoLinkComputedTorque, TheDecoupledArmUnderTheTorqueReachesItsTargets) {
   // Eq 60 is the exact inverse of the decoupled arm's rigid motion: open loop, it arrives. RK4 on
   // the arm's own derivative with the torque of every stage; checked at the end of the move (the
   // arm held against gravity is open-loop unstable, so no longer).
-  tl::TwoLinkParameters p;
+  tl::TwoLinkParameters p = tl::aluminiumStripArm();
   p.formulation = tl::Formulation::Decoupled;
   const tl::TwoLinkArm arm(p);
   TwoLinkComputedTorqueSpecification spec;
   spec.move << 0.5, 0.5;
-  spec.uncontrolledDuration = 0.9;
-  spec.vibrationBound << 2e-4, 2e-4;
+  spec.uncontrolledDuration = 0.6;
+  spec.boundBraking = false;
+  const double unbounded = designTwoLinkComputedTorque(arm, spec).residualAmplitude(0);
+  spec.boundBraking = true;
+  spec.vibrationBound << 0.7 * unbounded, 1.0;  // binds on link 1 and can be met (the test above)
   const TwoLinkComputedTorqueDesign d = designTwoLinkComputedTorque(arm, spec);
+  ASSERT_GT(d.moves[0].duration(), 0.6);  // the braking is bounded
   const double end = spec.moveStart + std::max(d.moves[0].duration(), d.moves[1].duration());
   Eigen::VectorXd x = arm.equilibriumState(spec.start);
   const double h = 1e-4;

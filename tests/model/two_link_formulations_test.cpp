@@ -9,8 +9,13 @@
 namespace flexarm::model::two_link {
 namespace {
 
+// The aluminium-strip arm (docs/two_link.md quotes these figures for it).
+// On eq 42's point-mass modes: with the rigid-body tip (the default) the coupled strip arm stiffened
+// ten times leaves the finite numbers in this manoeuvre under either solver, an open defect
+// (docs/two_link.md "Formulations"); x1 and x100 run.
 double gapFor(double stiffnessFactor, double duration) {
-  TwoLinkParameters p;
+  TwoLinkParameters p = aluminiumStripArm();
+  p.tipLoad = TipLoad::PointMass;
   p.link1.youngsModulus *= stiffnessFactor;
   p.link2.youngsModulus *= stiffnessFactor;
   ManoeuvreOptions options;
@@ -35,7 +40,7 @@ TEST(TwoLinkFormulations, AgreeInTheSlowStiffLimitAndTheGapShrinksWithStiffness)
 TEST(TwoLinkFormulations, SeedManoeuvreGapIsReported) {
   // Not a pass/fail figure beyond sanity: docs/two_link.md quotes what this prints.
   ManoeuvreOptions options;
-  TwoLinkParameters p;
+  TwoLinkParameters p = aluminiumStripArm();
   p.formulation = Formulation::Coupled;
   const ManoeuvreTrace coupled = runManoeuvre(p, options);
   p.formulation = Formulation::Decoupled;

@@ -18,7 +18,7 @@ add_library(flexarm_report STATIC
   two_link_section.cpp
   report_command.cpp)
 target_include_directories(flexarm_report PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(flexarm_report PUBLIC flexarm_sweep flexarm_control flexarm_model PRIVATE flexarm_warnings)
+target_link_libraries(flexarm_report PUBLIC flexarm_sweep flexarm_control flexarm_two_link_control flexarm_model PRIVATE flexarm_warnings)
 
 # The script sits in tools/ of the data folder, where `flexarm report` looks for it: beside the
 # program in the build tree, and in <prefix>/share/flexarm/tools when installed (the install rules
