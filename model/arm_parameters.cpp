@@ -4,21 +4,13 @@
 #include <sstream>
 
 #include "common/error.hpp"
+#include "common/range_checks.hpp"
 
 namespace flexarm::model {
 namespace {
 
-// Bounds are wide enough for any physical arm and narrow enough that the matrices stay
-// representable: a 1e300 payload would make the mass matrix numerically singular.
-void requireRange(const char* field, double value, double lo, double hi, bool loInclusive,
-                  const char* unit) {
-  const bool aboveLo = loInclusive ? value >= lo : value > lo;
-  if (std::isfinite(value) && aboveLo && value <= hi) return;
-  std::ostringstream msg;
-  msg << "ArmParameters." << field << " = " << value << " is out of range: allowed " << lo
-      << (loInclusive ? " <= " : " < ") << field << " <= " << hi;
-  if (unit[0] != '\0') msg << " " << unit;
-  throw Error(ErrorCode::InvalidArgument, msg.str());
+void requireRange(const char* field, double value, double lo, double hi, bool loInclusive, const char* unit) {
+  requireInRange("ArmParameters", field, value, lo, hi, loInclusive, unit);
 }
 
 }  // namespace

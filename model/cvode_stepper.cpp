@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "common/error.hpp"
+#include "common/range_checks.hpp"
 #include "model/sundials_vector_operations.hpp"
 
 namespace flexarm::model {
@@ -250,11 +251,7 @@ void CvodeStepper::integrate(double torque, double stepSize) {
 }
 
 void CvodeStepper::advance(Eigen::Ref<Eigen::VectorXd> state, double torque, double stepSize) {
-  if (!(stepSize > 0.0) || !std::isfinite(stepSize)) {
-    std::ostringstream msg;
-    msg << "CVODE stepper: step size = " << stepSize << " s: allowed 0 < stepSize < inf";
-    throw Error(ErrorCode::InvalidArgument, msg.str());
-  }
+  requireStepSize("CVODE stepper", stepSize);
   if (state.size() != storage_.size())
     throw Error(ErrorCode::InvalidArgument, "CVODE stepper: state has the wrong size");
   const bool keepHistory = continuing_ && torque == lastTorque_ &&

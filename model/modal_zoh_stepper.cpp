@@ -6,6 +6,7 @@
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "common/error.hpp"
+#include "common/range_checks.hpp"
 
 namespace flexarm::model {
 namespace {
@@ -101,11 +102,7 @@ const ModalZohStepper::Discretisation& ModalZohStepper::discretisation(double st
 }
 
 void ModalZohStepper::advance(Eigen::Ref<Eigen::VectorXd> modal, double torque, double stepSize) {
-  if (!(stepSize > 0.0) || !std::isfinite(stepSize)) {
-    std::ostringstream msg;
-    msg << "exact zero-order-hold stepper: step size = " << stepSize << " s: allowed 0 < stepSize < inf";
-    throw Error(ErrorCode::InvalidArgument, msg.str());
-  }
+  requireStepSize("exact zero-order-hold stepper", stepSize);
   const Discretisation& d = discretisation(stepSize);
   if (!decoupled_) {
     scratch_.noalias() = d.transition * modal;

@@ -6,6 +6,7 @@
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "common/error.hpp"
+#include "common/range_checks.hpp"
 
 namespace flexarm::model {
 
@@ -54,11 +55,7 @@ const ZohStepper::Discretisation& ZohStepper::discretisation(double stepSize) {
 }
 
 void ZohStepper::advance(Eigen::Ref<Eigen::VectorXd> state, double torque, double stepSize) {
-  if (!(stepSize > 0.0) || !std::isfinite(stepSize)) {
-    std::ostringstream msg;
-    msg << "exact zero-order-hold stepper: step size = " << stepSize << " s: allowed 0 < stepSize < inf";
-    throw Error(ErrorCode::InvalidArgument, msg.str());
-  }
+  requireStepSize("exact zero-order-hold stepper", stepSize);
   if (!continuing_ || state != lastReturned_) modal_.toModal(state, modalState_);
   continuing_ = false;  // until this step has succeeded
   modal_.advance(modalState_, torque, stepSize);

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "common/error.hpp"
+#include "common/range_checks.hpp"
 #include "model/sundials_vector_operations.hpp"
 
 namespace flexarm::model::two_link {
@@ -61,11 +62,7 @@ TwoLinkCvodeStepper::TwoLinkCvodeStepper(const TwoLinkArm& arm, const CvodeOptio
 }
 
 void TwoLinkCvodeStepper::advance(Eigen::Ref<Eigen::VectorXd> state, const Eigen::Vector2d& torque, double stepSize) {
-  if (!(stepSize > 0.0) || !std::isfinite(stepSize)) {
-    std::ostringstream msg;
-    msg << "two-link CVODE stepper: step size = " << stepSize << " s: allowed 0 < stepSize < inf";
-    throw Error(ErrorCode::InvalidArgument, msg.str());
-  }
+  requireStepSize("two-link CVODE stepper", stepSize);
   if (state.size() != storage_.size())
     throw Error(ErrorCode::InvalidArgument, "two-link CVODE stepper: state has the wrong size");
   if (!state.allFinite() || !torque.allFinite())

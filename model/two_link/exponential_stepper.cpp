@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "common/error.hpp"
+#include "common/range_checks.hpp"
 #include "model/two_link/coupled_dynamics.hpp"
 #include "model/two_link/phi_functions.hpp"
 
@@ -227,11 +228,7 @@ long TwoLinkExponentialStepper::linearisationCount() const { return core_->linea
 
 void TwoLinkExponentialStepper::advance(Eigen::Ref<Eigen::VectorXd> state, const Eigen::Vector2d& torque,
                                         double stepSize) {
-  if (!(stepSize > 0.0) || !std::isfinite(stepSize)) {
-    std::ostringstream msg;
-    msg << "two-link exponential stepper: step size = " << stepSize << " s: allowed 0 < stepSize < inf";
-    throw Error(ErrorCode::InvalidArgument, msg.str());
-  }
+  requireStepSize("two-link exponential stepper", stepSize);
   if (state.size() != arm_.stateSize())
     throw Error(ErrorCode::InvalidArgument, "two-link exponential stepper: state has the wrong size");
   if (!state.allFinite() || !torque.allFinite())

@@ -4,19 +4,13 @@
 #include <sstream>
 
 #include "common/error.hpp"
+#include "common/range_checks.hpp"
 
 namespace flexarm::model::two_link {
 namespace {
 
-void requireRange(const std::string& field, double value, double lo, double hi, bool loInclusive,
-                  const char* unit) {
-  const bool aboveLo = loInclusive ? value >= lo : value > lo;
-  if (std::isfinite(value) && aboveLo && value <= hi) return;
-  std::ostringstream msg;
-  msg << "TwoLinkParameters." << field << " = " << value << " is out of range: allowed " << lo
-      << (loInclusive ? " <= " : " < ") << field << " <= " << hi;
-  if (unit[0] != '\0') msg << " " << unit;
-  throw Error(ErrorCode::InvalidArgument, msg.str());
+void requireRange(const std::string& field, double value, double lo, double hi, bool loInclusive, const char* unit) {
+  requireInRange("TwoLinkParameters", field, value, lo, hi, loInclusive, unit);
 }
 
 void validateLink(const std::string& name, const LinkParameters& link) {
