@@ -145,10 +145,10 @@ TwoLinkComputedTorqueSlave::TwoLinkComputedTorqueSlave(const SlaveContext& conte
     : SlaveWithVariables(ctTable()), context_(context) {}
 
 const control::TwoLinkComputedTorqueDesign& TwoLinkComputedTorqueSlave::design() {
-  const std::vector<double> key = {vars_.designPayloadMass, static_cast<double>(vars_.designModeCount),
-                                   vars_.moveAngle1, vars_.moveAngle2, vars_.moveStart, vars_.uncontrolledDuration,
-                                   vars_.vibrationBound1, vars_.vibrationBound2, vars_.boundBraking ? 1.0 : 0.0,
-                                   startAngle_(0), startAngle_(1)};
+  const std::array<double, 11> key = {vars_.designPayloadMass, static_cast<double>(vars_.designModeCount),
+                                      vars_.moveAngle1, vars_.moveAngle2, vars_.moveStart, vars_.uncontrolledDuration,
+                                      vars_.vibrationBound1, vars_.vibrationBound2, vars_.boundBraking ? 1.0 : 0.0,
+                                      startAngle_(0), startAngle_(1)};
   if (design_ && key == designedFrom_) return *design_;
   const model::two_link::TwoLinkParameters p = twoLinkDesignParameters(vars_.designPayloadMass, vars_.designModeCount);
   const model::two_link::TwoLinkArm arm(p);
@@ -209,7 +209,7 @@ void TwoLinkComputedTorqueSlave::doStep(double currentTime, double stepSize) { t
 void TwoLinkComputedTorqueSlave::reset() {
   vars_ = TwoLinkComputedTorqueVariables{};
   design_.reset();
-  designedFrom_.clear();
+  designedFrom_ = {};
   time_ = SlaveTime{};
   startAngle_.setZero();
 }

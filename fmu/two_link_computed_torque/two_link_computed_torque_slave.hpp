@@ -2,6 +2,7 @@
 // The computed-torque controller FMU "TwoLinkComputedTorque" for the two-link arm (seed 002
 // section 4.2, eqs 60-62): controllers/two_link_computed_torque.* behind the FMI layer.
 #include <Eigen/Core>
+#include <array>
 #include <optional>
 #include <vector>
 
@@ -58,7 +59,9 @@ class TwoLinkComputedTorqueSlave final : public SlaveWithVariables<TwoLinkComput
   SlaveContext context_;
   std::optional<control::TwoLinkComputedTorqueDesign> design_;
   model::two_link::TwoLinkParameters designParameters_;
-  std::vector<double> designedFrom_;
+  // The parameters and start angles the design is made from, compared at every step: a fixed
+  // array, so that nothing is allocated per step.
+  std::array<double, 11> designedFrom_{};
   SlaveTime time_;
   Eigen::Vector2d startAngle_ = Eigen::Vector2d::Zero();
 };

@@ -112,10 +112,13 @@ void TwoLinkLqrSlave::clearEstimates() {
   for (auto& e : estimate_) e = Eigen::VectorXd::Zero(2 * vars_.designModeCount);
 }
 
+TwoLinkLqrSlave::DesignKey TwoLinkLqrSlave::designKey() const {
+  return {vars_.designPayloadMass, static_cast<double>(vars_.designModeCount), vars_.tipDeflectionWeight,
+          vars_.torqueWeight,      vars_.processNoise,                         vars_.measurementNoise};
+}
+
 const std::array<control::LinkLqrDesign, 2>& TwoLinkLqrSlave::design() {
-  const std::vector<double> key = {vars_.designPayloadMass, static_cast<double>(vars_.designModeCount),
-                                   vars_.tipDeflectionWeight, vars_.torqueWeight, vars_.processNoise,
-                                   vars_.measurementNoise};
+  const DesignKey key = designKey();
   if (design_ && key == designedFrom_) return *design_;
   const model::two_link::TwoLinkArm arm(twoLinkDesignParameters(vars_.designPayloadMass, vars_.designModeCount));
   control::TwoLinkLqrWeights w;
@@ -136,8 +139,10 @@ void TwoLinkLqrSlave::updateOutputs() {
   Eigen::Vector2d torque, estimated;
   for (int j = 0; j < 2; ++j) {
     const auto i = static_cast<std::size_t>(j);
-    torque(j) = ff(j) - (d[i].gain * estimate_[i])(0);  // eq 88
-    estimated(j) = (d[i].subsystem.C * estimate_[i])(0);
+    // K and C are single rows: their products with qhat are dot products (Eigen evaluates a 1 x n
+    // times n x 1 product as this dot, so the values are those of the matrix product, bit for bit).
+    torque(j) = ff(j) - d[i].gain.row(0).dot(estimate_[i]);  // eq 88
+    estimated(j) = d[i].subsystem.C.row(0).dot(estimate_[i]);
   }
   vars_.torque1 = torque(0);
   vars_.torque2 = torque(1);
@@ -164,22 +169,26 @@ void TwoLinkLqrSlave::doStep(double currentTime, double stepSize) {
   const auto& d = design();
   const Eigen::Vector2d ff(vars_.feedforwardTorque1, vars_.feedforwardTorque2);
   const Eigen::Vector2d y(vars_.measuredTipDeflection1, vars_.measuredTipDeflection2);
-  std::array<Eigen::VectorXd, 2> next = estimate_;
   for (std::size_t i = 0; i < 2; ++i) {
     if (!discrete_[i] || discrete_[i]->step != stepSize) discrete_[i] = discretiseLinkObserver(d[i], stepSize);
     const Eigen::Vector2d u(ff(static_cast<Eigen::Index>(i)) - startTorque_(static_cast<Eigen::Index>(i)),
                             y(static_cast<Eigen::Index>(i)) - startDeflection_(static_cast<Eigen::Index>(i)));
-    next[i] = discrete_[i]->F * estimate_[i] + discrete_[i]->G * u;
-    if (!next[i].allFinite()) throw StepDiscarded("two-link LQR: the observer's estimate is not finite");
+    // F qhat, then G u added onto it: the order Eigen gives F qhat + G u, into a vector kept
+    // between steps (no allocation once it has its size).
+    Eigen::VectorXd& next = next_[i];
+    next.resize(estimate_[i].size());
+    next.noalias() = discrete_[i]->F * estimate_[i];
+    next.noalias() += discrete_[i]->G * u;
+    if (!next.allFinite()) throw StepDiscarded("two-link LQR: the observer's estimate is not finite");
   }
-  estimate_ = std::move(next);
+  std::swap(estimate_, next_);
   time_.now = currentTime + stepSize;
 }
 
 void TwoLinkLqrSlave::reset() {
   vars_ = TwoLinkLqrVariables{};
   design_.reset();
-  designedFrom_.clear();
+  designedFrom_ = {};
   discrete_ = {};
   time_ = SlaveTime{};
   clearEstimates();

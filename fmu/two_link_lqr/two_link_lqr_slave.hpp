@@ -53,11 +53,17 @@ class TwoLinkLqrSlave final : public SlaveWithVariables<TwoLinkLqrVariables> {
   void clearEstimates();
 
   SlaveContext context_;
+  // The parameters a design is made from; compared at every step, so held as a fixed array (nothing
+  // allocated per step).
+  using DesignKey = std::array<double, 6>;
+  DesignKey designKey() const;
+
   std::optional<std::array<control::LinkLqrDesign, 2>> design_;
-  std::vector<double> designedFrom_;
+  DesignKey designedFrom_{};
   std::array<std::optional<LinkObserverStep>, 2> discrete_;
   SlaveTime time_;
   std::array<Eigen::VectorXd, 2> estimate_;  // qhat_j, [q1, q1', q2, q2', ...] (m, m/s)
+  std::array<Eigen::VectorXd, 2> next_;      // doStep's qhat_{k+1}, swapped in when finite
   Eigen::Vector2d startTorque_ = Eigen::Vector2d::Zero();      // N m, tau_ff at t0 (holds the arm)
   Eigen::Vector2d startDeflection_ = Eigen::Vector2d::Zero();  // m, the static sag at t0
 };
