@@ -207,7 +207,9 @@ void TwoLinkLqrSlave::saveState(StateWriter& w) const {
 void TwoLinkLqrSlave::restoreState(StateReader& r) {
   const SlaveTime restored = SlaveTime::read(r);
   const std::uint64_t size = r.u64();
-  if (size != static_cast<std::uint64_t>(2 * vars_.designModeCount))
+  // In 64 bits: a forged state may carry any designModeCount, and 2 * INT32_MAX overflows an int.
+  const std::int64_t expected = 2 * static_cast<std::int64_t>(vars_.designModeCount);
+  if (expected < 0 || size != static_cast<std::uint64_t>(expected))
     throw Error(ErrorCode::Parse, "FMU state: the two-link LQR's estimate does not match designModeCount");
   std::array<Eigen::VectorXd, 2> estimate;
   for (auto& e : estimate) {
