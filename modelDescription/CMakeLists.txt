@@ -27,6 +27,7 @@ add_library(flexarm_md_xml STATIC
   xml_text_writer.cpp
   fmi3_writer.cpp
   writer.cpp
+  unit_definitions_writer.cpp
   parser.cpp
   fmi3_parser.cpp
   xsd_check.cpp)

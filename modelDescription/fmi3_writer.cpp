@@ -1,6 +1,7 @@
 #include "modelDescription/fmi3_writer.hpp"
 
 #include "modelDescription/xml_support.hpp"
+#include "modelDescription/unit_definitions_writer.hpp"
 #include "modelDescription/xml_text_writer.hpp"
 
 namespace flexarm::md {
@@ -37,36 +38,6 @@ void writeFmi3CoSimulation(Fmi3TextWriter& w, const Fmi3ExportCoSimulation& cs) 
   if (cs.maxOutputDerivativeOrder > 0) w.integer("maxOutputDerivativeOrder", cs.maxOutputDerivativeOrder);
   w.trueOnly("mightReturnEarlyFromDoStep", cs.mightReturnEarlyFromDoStep);
   w.trueOnly("hasEventMode", cs.hasEventMode);
-  w.end();
-}
-
-void writeFmi3Units(Fmi3TextWriter& w, const std::vector<Unit>& units) {
-  if (units.empty()) return;
-  w.start("UnitDefinitions");
-  for (const Unit& unit : units) {
-    w.at("unit '" + unit.name + "'");
-    w.start("Unit");
-    w.text("name", unit.name);
-    if (unit.baseUnit) {
-      const BaseUnit& b = *unit.baseUnit;
-      w.start("BaseUnit");
-      const std::pair<const char*, int> exponents[] = {{"kg", b.kg}, {"m", b.m},     {"s", b.s},   {"A", b.A},
-                                                       {"K", b.K},   {"mol", b.mol}, {"cd", b.cd}, {"rad", b.rad}};
-      for (const auto& [name, exponent] : exponents)
-        if (exponent != 0) w.integer(name, exponent);
-      if (b.factor != 1.0) w.number("factor", b.factor);
-      if (b.offset != 0.0) w.number("offset", b.offset);
-      w.end();
-    }
-    for (const DisplayUnit& display : unit.displayUnits) {
-      w.start("DisplayUnit");
-      w.text("name", display.name);
-      w.number("factor", display.factor);
-      w.number("offset", display.offset);
-      w.end();
-    }
-    w.end();
-  }
   w.end();
 }
 
@@ -216,7 +187,7 @@ std::string writeFmi3ModelDescriptionXml(const Fmi3Export& d) {
   Fmi3TextWriter w;
   writeFmi3Root(w, d);
   writeFmi3CoSimulation(w, d.coSimulation);
-  writeFmi3Units(w, d.units);
+  xml::writeUnitDefinitions(w, d.units);
   writeFmi3Types(w, d.typeDefinitions);
   writeFmi3LogCategories(w, d.logCategories);
   writeFmi3DefaultExperiment(w, d.defaultExperiment);

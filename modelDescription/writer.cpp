@@ -8,6 +8,7 @@
 #include "common/error.hpp"
 #include "modelDescription/lexical.hpp"
 #include "modelDescription/xml_support.hpp"
+#include "modelDescription/unit_definitions_writer.hpp"
 #include "modelDescription/xml_text_writer.hpp"
 
 namespace flexarm::md {
@@ -45,37 +46,6 @@ void writeCoSimulation(Writer& w, const CoSimulationCapabilities& cs) {
   w.flag("canGetAndSetFMUstate", cs.canGetAndSetFMUstate);
   w.flag("canSerializeFMUstate", cs.canSerializeFMUstate);
   w.flag("providesDirectionalDerivative", cs.providesDirectionalDerivative);
-  w.end();
-}
-
-void writeUnits(Writer& w, const std::vector<Unit>& units) {
-  if (units.empty()) return;
-  w.start("UnitDefinitions");
-  for (const Unit& unit : units) {
-    w.at("unit '" + unit.name + "'");
-    w.start("Unit");
-    w.text("name", unit.name);
-    if (unit.baseUnit) {
-      const BaseUnit& b = *unit.baseUnit;
-      w.start("BaseUnit");
-      // Exponents and conversion only where they differ from the schema defaults (0, factor 1, offset 0).
-      const std::pair<const char*, int> exponents[] = {{"kg", b.kg}, {"m", b.m},     {"s", b.s},   {"A", b.A},
-                                                       {"K", b.K},   {"mol", b.mol}, {"cd", b.cd}, {"rad", b.rad}};
-      for (const auto& [name, exponent] : exponents)
-        if (exponent != 0) w.integer(name, exponent);
-      if (b.factor != 1.0) w.number("factor", b.factor);
-      if (b.offset != 0.0) w.number("offset", b.offset);
-      w.end();
-    }
-    for (const DisplayUnit& display : unit.displayUnits) {
-      w.start("DisplayUnit");
-      w.text("name", display.name);
-      w.number("factor", display.factor);
-      w.number("offset", display.offset);
-      w.end();
-    }
-    w.end();
-  }
   w.end();
 }
 
@@ -236,7 +206,7 @@ std::string writeModelDescriptionXml(const ModelDescription& d) {
     w.end();
   }
   if (d.coSimulation) writeCoSimulation(w, *d.coSimulation);
-  writeUnits(w, d.units);
+  xml::writeUnitDefinitions(w, d.units);
   writeTypes(w, d.typeDefinitions);
   writeLogCategories(w, d.logCategories);
   writeDefaultExperiment(w, d.defaultExperiment);
