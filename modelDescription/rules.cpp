@@ -563,7 +563,7 @@ bool passes(const std::vector<Finding>& findings) {
 std::string formatFindings(const std::vector<Finding>& findings) {
   std::string text;
   for (const Finding& f : findings)
-    text += std::string(toString(f.severity)) + " [" + f.rule + ", FMI 2.0 section " + f.section + "] " + f.location +
+    text += std::string(toString(f.severity)) + " [" + f.rule + ", FMI " + f.standard + " section " + f.section + "] " + f.location +
             ": " + f.message + "\n";
   return text;
 }

@@ -21,6 +21,8 @@ struct Finding {
   Severity severity = Severity::Error;
   std::string location;  // e.g. "ModelVariables/ScalarVariable[3] 'torque'"
   std::string message;
+  // The standard the section belongs to: "2.0" (FMI 2.0.x) or "3.0" (FMI 3.0.x).
+  std::string standard = "2.0";
 
   bool operator==(const Finding&) const = default;
 };
@@ -37,7 +39,8 @@ std::vector<Finding> checkRules(const ModelDescription& description, const RuleO
 // True when no finding has Severity::Error.
 bool passes(const std::vector<Finding>& findings);
 
-// "error [rule, FMI 2.0 section 2.2.7] location: message", one finding per line.
+// "error [rule, FMI 2.0 section 2.2.7] location: message", one finding per line (the finding's
+// standard: "FMI 3.0 section ..." for FMI 3.0 findings).
 std::string formatFindings(const std::vector<Finding>& findings);
 
 }  // namespace flexarm::md

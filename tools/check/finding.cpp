@@ -16,12 +16,17 @@ Finding infoFinding(std::string rule, std::string section, std::string location,
   return Finding{std::move(rule), std::move(section), Severity::Info, std::move(location), std::move(message)};
 }
 
+Finding inFmi3(Finding finding) {
+  finding.standard = "3.0";
+  return finding;
+}
+
 std::string formatFinding(const Finding& finding) {
   const std::string prefix = kCrossCheckSection;
   const bool crossCheck = finding.section.rfind(prefix, 0) == 0;
   const std::string source = finding.section.empty() ? std::string()
                              : crossCheck           ? ", FMI Cross-Check rules " + finding.section.substr(prefix.size())
-                                                    : ", FMI 2.0 section " + finding.section;
+                                                    : ", FMI " + finding.standard + " section " + finding.section;
   std::string line = std::string(md::toString(finding.severity)) + " [" + finding.rule + source + "] ";
   if (!finding.location.empty()) line += finding.location + ": ";
   return line + finding.message;

@@ -2,7 +2,7 @@
 // The findings of `flexarm check`: one record for every stage, the same as the description rules
 // use (md::Finding: rule, section, severity, location, message), so that archive, schema,
 // semantic, binary and runtime problems read alike. A section names the FMI 2.0.x standard
-// ("2.1.5"); the result comparison follows the FMI Cross-Check rules instead, and its section
+// ("2.1.5"), or the FMI 3.0.x one for a finding marked by inFmi3(); the result comparison follows the FMI Cross-Check rules instead, and its section
 // starts with kCrossCheckSection ("XC 9.2").
 #include <cstddef>
 #include <string>
@@ -22,6 +22,9 @@ inline constexpr const char* kCrossCheckSection = "XC ";
 Finding errorFinding(std::string rule, std::string section, std::string location, std::string message);
 Finding warningFinding(std::string rule, std::string section, std::string location, std::string message);
 Finding infoFinding(std::string rule, std::string section, std::string location, std::string message);
+
+// The same finding, its section one of the FMI 3.0.x standard.
+Finding inFmi3(Finding finding);
 
 // "error [guid-refused, FMI 2.0 section 2.1.5] fmi2Instantiate: message" (or "..., FMI Cross-Check
 // rules 9.2]" for a cross-check section, "[check-budget]" for a finding of the checker's own that

@@ -71,7 +71,7 @@ std::string escape(const std::string& text) {
 
 std::string findingText(const Finding& f) {
   return std::string(md::toString(f.severity)) + "\t" + escape(f.rule) + "\t" + escape(f.section) + "\t" +
-         escape(f.location) + "\t" + escape(f.message);
+         escape(f.location) + "\t" + escape(f.message) + "\t" + escape(f.standard);
 }
 
 std::string whereOf(std::string_view call, double time) {
@@ -263,9 +263,9 @@ Severity severityFrom(const std::string& text) {
 
 void addFinding(const std::string& text, ChildOutcome& outcome) {
   const std::vector<std::string> f = splitTabs(text);
-  if (f.size() == 5)
+  if (f.size() == 6)
     outcome.findings.push_back(
-        Finding{unescape(f[1]), unescape(f[2]), severityFrom(f[0]), unescape(f[3]), unescape(f[4])});
+        Finding{unescape(f[1]), unescape(f[2]), severityFrom(f[0]), unescape(f[3]), unescape(f[4]), unescape(f[5])});
 }
 
 std::uint64_t readCount(const char* data, std::size_t size) {
