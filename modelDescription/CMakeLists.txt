@@ -15,6 +15,7 @@ add_library(flexarm_md_core STATIC
   guid.cpp
   describe.cpp
   rules.cpp
+  fmi3_rules.cpp
   fmi3_model_description.cpp)
 target_include_directories(flexarm_md_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(flexarm_md_core PRIVATE flexarm_warnings)
