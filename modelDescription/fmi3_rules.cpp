@@ -30,8 +30,8 @@ std::string variableLocation(std::size_t zeroBasedIndex, const Fmi3Variable& v) 
 class Report {
  public:
   void add(std::string rule, std::string section, Severity severity, std::string location, std::string message) {
-    findings_.push_back(Finding{std::move(rule), std::move(section), severity, std::move(location),
-                                std::move(message), "3.0"});
+    findings_.push_back(
+        Finding{std::move(rule), std::move(section), severity, std::move(location), std::move(message), "3.0"});
   }
   void error(std::string rule, std::string section, std::string location, std::string message) {
     add(std::move(rule), std::move(section), Severity::Error, std::move(location), std::move(message));
@@ -51,8 +51,7 @@ bool isParameterCausality(Fmi3Causality c) {
 
 // Types with min, max and a numeric start (2.4.4): floats, integers, Enumeration.
 bool hasNumericRange(Fmi3Type type) {
-  return type != Fmi3Type::Boolean && type != Fmi3Type::String && type != Fmi3Type::Binary &&
-         type != Fmi3Type::Clock;
+  return type != Fmi3Type::Boolean && type != Fmi3Type::String && type != Fmi3Type::Binary && type != Fmi3Type::Clock;
 }
 
 // 2.4.7.4, variability: "The default for variables of causality parameter, structural parameter
@@ -277,7 +276,8 @@ void checkDefaultExperiment(const Fmi3ModelDescription& d, Report& r) {
 void checkName(const Fmi3ModelDescription& d, const std::string& name, const std::string& what,
                const std::string& location, Report& r) {
   if (name.empty()) {
-    r.error("variable-name", "2.4.7.5.1", location, what + " is empty; \"The names must be unique, non-empty strings\"");
+    r.error("variable-name", "2.4.7.5.1", location,
+            what + " is empty; \"The names must be unique, non-empty strings\"");
     return;
   }
   if (d.variableNamingConvention == NamingConvention::Structured) {
@@ -299,8 +299,8 @@ void checkCausalityVariabilityInitial(const Fmi3Variable& v, const std::string& 
   if (!isLegalPair(v.causality, variability)) {
     r.error("causality-variability", "2.4.7.4", location,
             "causality " + std::string(toString(v.causality)) + " with variability " +
-                std::string(toString(variability)) + " is not allowed: " +
-                std::string(illegalPairReason(v.causality, variability)));
+                std::string(toString(variability)) +
+                " is not allowed: " + std::string(illegalPairReason(v.causality, variability)));
     return;  // the initial and start rules depend on a legal pair
   }
   if (variability == Variability::Continuous && !isFloatType(v.type))
@@ -380,13 +380,13 @@ void checkDimensions(const Fmi3ModelDescription& d, const Index& index, const Fm
     if (size->type != Fmi3Type::UInt64)
       r.error("dimension", "2.4.7.2", where,
               "valueReference " + std::to_string(reference) + " names " + quoted(size->name) + " of type " +
-                  std::string(toString(size->type)) + "; \"The referenced variable must be a variable of type UInt64\"");
+                  std::string(toString(size->type)) +
+                  "; \"The referenced variable must be a variable of type UInt64\"");
     if (variabilityOf(*size) != Variability::Constant && size->causality != Fmi3Causality::StructuralParameter)
       r.error("dimension", "2.4.7.2", where,
               "valueReference " + std::to_string(reference) + " names " + quoted(size->name) + " (causality " +
                   std::string(toString(size->causality)) + ", variability " +
-                  std::string(toString(variabilityOf(*size))) +
-                  "); it must be a constant or a structural parameter");
+                  std::string(toString(variabilityOf(*size))) + "); it must be a constant or a structural parameter");
     if (size->start.size() == 1)
       if (const auto extent = parseUnsigned64(size->start.front()); extent && *extent == 0)
         r.error("dimension", "2.4.7.2", where,
@@ -442,8 +442,9 @@ void checkUnitReference(const Fmi3ModelDescription& d, const Fmi3Variable& v, co
     // The unit may come from the declared type, which the data model does not keep.
     if (v.declaredType.empty())
       r.error("display-unit-declared", "2.4.7.5", location,
-              "displayUnit " + quoted(v.displayUnit) + " is given but unit is not: \"If displayUnit is defined a "
-              "unit must also be defined\"");
+              "displayUnit " + quoted(v.displayUnit) +
+                  " is given but unit is not: \"If displayUnit is defined a "
+                  "unit must also be defined\"");
     return;
   }
   if (!declared) return;  // already reported
@@ -464,8 +465,7 @@ void checkReferences(const Fmi3ModelDescription& d, const Index& index, const Fm
       r.error("derivative", "2.4.7.5", location,
               "a " + std::string(toString(v.type)) + " variable has the attribute derivative; only floats do");
     if (!target)
-      r.error("derivative", "2.4.7.5", location,
-              "derivative " + std::to_string(*v.derivative) + " names no variable");
+      r.error("derivative", "2.4.7.5", location, "derivative " + std::to_string(*v.derivative) + " names no variable");
     else if (target == &v)
       r.error("derivative", "2.4.7.5", location, "a variable cannot be its own derivative");
     else if (!isFloatType(target->type))
@@ -541,7 +541,8 @@ void checkClock(const Fmi3Variable& v, const std::string& location, Report& r) {
   if (v.shiftDecimal) {
     if (*v.shiftDecimal < 0)
       r.error("clock-shift", "2.4.4", location,
-              "shiftDecimal " + formatDouble(*v.shiftDecimal) + " is negative; it \"must be equal to or greater than 0.0\"");
+              "shiftDecimal " + formatDouble(*v.shiftDecimal) +
+                  " is negative; it \"must be equal to or greater than 0.0\"");
     if (timeBased && !periodic)
       r.error("clock-shift", "2.4.4", location,
               "shiftDecimal on a " + kind +
@@ -665,8 +666,8 @@ void checkDependencies(const Fmi3ModelDescription& d, const Index& index, const 
     // that orders its calls by the dependencies only gets an edge more. It defines Knowns only for
     // Output, ContinuousStateDerivative and InitialUnknown (the dependencies of an EventIndicator
     // are "for debugging purposes only").
-    const bool knownsDefined = list == StructureList::Outputs || list == StructureList::Derivatives ||
-                               list == StructureList::InitialUnknowns;
+    const bool knownsDefined =
+        list == StructureList::Outputs || list == StructureList::Derivatives || list == StructureList::InitialUnknowns;
     if (knownsDefined && !isKnown(*known, list, index))
       r.add("dependencies-causality", "2.4.8", Severity::Warning, location,
             "dependency " + std::to_string(reference) + " " + quoted(known->name) + " (causality " +
@@ -723,12 +724,14 @@ std::vector<const Fmi3Variable*> checkList(const Fmi3ModelDescription& d, const 
     }
     if (!seen.insert(u.valueReference).second) {
       if (list == StructureList::InitialUnknowns)
-        r.error("initial-unknowns", "2.4.8", location,
-                quoted(v->name) + " is listed more than once; \"The resulting list is not allowed to have duplicates\"");
+        r.error(
+            "initial-unknowns", "2.4.8", location,
+            quoted(v->name) + " is listed more than once; \"The resulting list is not allowed to have duplicates\"");
       else
         r.add("duplicate-unknown", "2.4.8", Severity::Warning, location,
-              quoted(v->name) + " is listed more than once (a warning: 2.4.8 forbids duplicates only in "
-                                "InitialUnknown, but a value listed twice appears twice in the list's vector)");
+              quoted(v->name) +
+                  " is listed more than once (a warning: 2.4.8 forbids duplicates only in "
+                  "InitialUnknown, but a value listed twice appears twice in the list's vector)");
     }
     found.push_back(v);
     checkDependencies(d, index, u, *v, list, location, r);
@@ -742,17 +745,20 @@ std::vector<const Fmi3Variable*> checkList(const Fmi3ModelDescription& d, const 
               what + " is listed; \"every corresponding variable must have causality = output\"");
     if (list == StructureList::Derivatives && (!continuousFloat || !v->derivative))
       r.error("continuous-state-derivative", "2.4.8", location,
-              what + " is listed but is not a continuous float variable with the attribute derivative (\"All "
-                     "variables listed in these elements must have attribute derivative\")");
+              what +
+                  " is listed but is not a continuous float variable with the attribute derivative (\"All "
+                  "variables listed in these elements must have attribute derivative\")");
     if (list == StructureList::ClockedStates &&
         (v->type == Fmi3Type::Clock || v->clocks.empty() || variabilityOf(*v) != Variability::Discrete))
       r.error("clocked-state", "2.4.8", location,
-              what + " is listed; \"All clocked states must have variability = discrete, must have the attribute "
-                     "clocks, and must not be of type Clock\"");
+              what +
+                  " is listed; \"All clocked states must have variability = discrete, must have the attribute "
+                  "clocks, and must not be of type Clock\"");
     if (list == StructureList::EventIndicators && !continuousFloat)
       r.error("event-indicator", "2.4.8", location,
-              what + " is listed; \"Only continuous variables of type Float32 and Float64 can be referenced by "
-                     "EventIndicator\"");
+              what +
+                  " is listed; \"Only continuous variables of type Float32 and Float64 can be referenced by "
+                  "EventIndicator\"");
   }
   return found;
 }
@@ -775,8 +781,9 @@ void checkModelStructure(const Fmi3ModelDescription& d, const Index& index, Repo
     const Fmi3Variable& v = d.modelVariables[i];
     if (v.causality == Fmi3Causality::Output && std::find(outputs.begin(), outputs.end(), &v) == outputs.end())
       r.error("outputs-complete", "2.4.8", variableLocation(i, v),
-              "output " + quoted(v.name) + " is missing from ModelStructure/Output (\"every variable with "
-                                           "causality = output must be listed here\")");
+              "output " + quoted(v.name) +
+                  " is missing from ModelStructure/Output (\"every variable with "
+                  "causality = output must be listed here\")");
   }
   // 2.4.8 calls Output an "ordered list" and does not tie its order to ModelVariables.
   if (!std::is_sorted(outputs.begin(), outputs.end()))

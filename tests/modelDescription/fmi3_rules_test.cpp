@@ -107,8 +107,8 @@ std::vector<Finding> findingsAfter(const std::function<void(Fmi3ModelDescription
   for (const Finding& f : findings)
     if (f.rule == rule && f.severity == severity && f.section == section && f.standard == "3.0")
       return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "no " << toString(severity) << " " << rule << " (FMI 3.0 section "
-                                       << section << ") among:\n"
+  return ::testing::AssertionFailure() << "no " << toString(severity) << " " << rule << " (FMI 3.0 section " << section
+                                       << ") among:\n"
                                        << formatFindings(findings);
 }
 
@@ -146,7 +146,8 @@ TEST(Fmi3Rules, RequireFmiVersionThreePointZero) {
 }
 
 TEST(Fmi3Rules, WarnOfAnEmptyInstantiationTokenOrModelName) {
-  auto findings = findingsOfXml(R"(instantiationToken="{8c4e810f-3df3-4a00-8276-176fa3c9f000}")", R"(instantiationToken="")");
+  auto findings =
+      findingsOfXml(R"(instantiationToken="{8c4e810f-3df3-4a00-8276-176fa3c9f000}")", R"(instantiationToken="")");
   EXPECT_TRUE(reports(findings, "instantiation-token", Severity::Warning, "2.4.1"));
   EXPECT_TRUE(passes(findings));
   findings = findingsOfXml(R"(modelName="Valid")", R"(modelName="")");
@@ -155,8 +156,8 @@ TEST(Fmi3Rules, WarnOfAnEmptyInstantiationTokenOrModelName) {
 }
 
 TEST(Fmi3Rules, RequireOneInterfaceElementOfAnyKind) {
-  EXPECT_TRUE(reports(findingsAfter([](auto& d) { d.coSimulation.reset(); }), "interface-present", Severity::Error,
-                      "2.4.1"));
+  EXPECT_TRUE(
+      reports(findingsAfter([](auto& d) { d.coSimulation.reset(); }), "interface-present", Severity::Error, "2.4.1"));
   const auto scheduledOnly = findingsAfter([](auto& d) {
     d.coSimulation.reset();
     d.scheduledExecution = ModelExchangeInterface{"Valid"};
@@ -169,8 +170,8 @@ TEST(Fmi3Rules, RequireEveryModelIdentifierToBeACIdentifier) {
                       "model-identifier", Severity::Error, "2.4.2"));
   EXPECT_TRUE(reports(findingsAfter([](auto& d) { d.scheduledExecution = ModelExchangeInterface{"9lives"}; }),
                       "model-identifier", Severity::Error, "2.4.2"));
-  EXPECT_TRUE(reports(findingsAfter([](auto& d) { d.modelExchange = ModelExchangeInterface{""}; }),
-                      "model-identifier", Severity::Error, "2.4.2"));
+  EXPECT_TRUE(reports(findingsAfter([](auto& d) { d.modelExchange = ModelExchangeInterface{""}; }), "model-identifier",
+                      Severity::Error, "2.4.2"));
 }
 
 TEST(Fmi3Rules, RequireGetAndSetStateForSerialization) {
@@ -199,22 +200,22 @@ TEST(Fmi3Rules, WarnOfANonPositiveFixedInternalStepSize) {
 TEST(Fmi3Rules, RejectAUnitOrADisplayUnitDefinedTwice) {
   EXPECT_TRUE(reports(findingsOfXml(R"(<Unit name="N.m">)", R"(<Unit name="rad">)"), "unique-unit-names",
                       Severity::Error, "2.4.3"));
-  EXPECT_TRUE(reports(findingsOfXml(R"(factor="57.29577951308232"/>)",
-                                    R"(factor="57.29577951308232"/><DisplayUnit name="deg"/>)"),
-                      "unique-display-unit-names", Severity::Error, "2.4.3"));
+  EXPECT_TRUE(reports(
+      findingsOfXml(R"(factor="57.29577951308232"/>)", R"(factor="57.29577951308232"/><DisplayUnit name="deg"/>)"),
+      "unique-display-unit-names", Severity::Error, "2.4.3"));
 }
 
 TEST(Fmi3Rules, RejectALogCategoryDefinedTwice) {
-  EXPECT_TRUE(reports(findingsOfXml(R"(<Category name="logEvents"/>)",
-                                    R"(<Category name="logEvents"/><Category name="logEvents"/>)"),
-                      "unique-log-categories", Severity::Error, "2.4.5"));
+  EXPECT_TRUE(reports(
+      findingsOfXml(R"(<Category name="logEvents"/>)", R"(<Category name="logEvents"/><Category name="logEvents"/>)"),
+      "unique-log-categories", Severity::Error, "2.4.5"));
 }
 
 TEST(Fmi3Rules, WarnOfADefaultExperimentThatCannotRun) {
-  for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{
-           {R"(stopTime="1")", R"(stopTime="-1")"},
-           {R"(tolerance="1e-6")", R"(tolerance="0")"},
-           {R"(stepSize="0.01")", R"(stepSize="-0.01")"}}) {
+  for (const auto& [from, to] :
+       std::vector<std::pair<std::string, std::string>>{{R"(stopTime="1")", R"(stopTime="-1")"},
+                                                        {R"(tolerance="1e-6")", R"(tolerance="0")"},
+                                                        {R"(stepSize="0.01")", R"(stepSize="-0.01")"}}) {
     const auto findings = findingsOfXml(from, to);
     EXPECT_TRUE(reports(findings, "default-experiment", Severity::Warning, "2.4.6")) << to;
     EXPECT_TRUE(passes(findings)) << to;
@@ -224,8 +225,8 @@ TEST(Fmi3Rules, WarnOfADefaultExperimentThatCannotRun) {
 // --- ModelVariables (2.4.7) -----------------------------------------------------------------------
 
 TEST(Fmi3Rules, RequireNamesOfTheNamingConvention) {
-  EXPECT_TRUE(reports(findingsOfXml(R"(name="gain")", R"(name="gain factor")"), "variable-name", Severity::Error,
-                      "2.4.7.5.1"));
+  EXPECT_TRUE(
+      reports(findingsOfXml(R"(name="gain")", R"(name="gain factor")"), "variable-name", Severity::Error, "2.4.7.5.1"));
   EXPECT_TRUE(reports(findingsOfXml(R"(<Alias name="gravity"/>)", R"(<Alias name="9.81"/>)"), "variable-name",
                       Severity::Error, "2.4.7.5.1"));
   // Flat names (the default) only exclude carriage return, line feed and tab.
@@ -285,9 +286,11 @@ TEST(Fmi3Rules, RejectEachCombinationTheTableForbids) {
   EXPECT_TRUE(reports(findingsOfXml(R"(causality="independent" variability="continuous")",
                                     R"(causality="independent" variability="discrete")"),
                       "causality-variability", Severity::Error, "2.4.7.4"));
-  EXPECT_TRUE(reports(findingsOfXml(R"(causality="input" start="true")", R"(causality="input" variability="fixed" start="true")"),
-                      "causality-variability", Severity::Error, "2.4.7.4"));
-  EXPECT_TRUE(reports(findingsOfXml(R"(causality="output" initial="exact")", R"(causality="output" variability="tunable" initial="exact")"),
+  EXPECT_TRUE(reports(
+      findingsOfXml(R"(causality="input" start="true")", R"(causality="input" variability="fixed" start="true")"),
+      "causality-variability", Severity::Error, "2.4.7.4"));
+  EXPECT_TRUE(reports(findingsOfXml(R"(causality="output" initial="exact")",
+                                    R"(causality="output" variability="tunable" initial="exact")"),
                       "causality-variability", Severity::Error, "2.4.7.4"));
   // A structural parameter is fixed or tunable; a constant one is (a).
   EXPECT_TRUE(reports(findingsOfXml(R"(causality="structuralParameter" variability="fixed")",
@@ -296,9 +299,10 @@ TEST(Fmi3Rules, RejectEachCombinationTheTableForbids) {
 }
 
 TEST(Fmi3Rules, AllowContinuousOnlyForFloats) {
-  EXPECT_TRUE(reports(findingsOfXml(R"(<Int32 name="count" valueReference="8" causality="output")",
-                                    R"(<Int32 name="count" valueReference="8" causality="output" variability="continuous")"),
-                      "continuous-non-float", Severity::Error, "2.4.7.4"));
+  EXPECT_TRUE(
+      reports(findingsOfXml(R"(<Int32 name="count" valueReference="8" causality="output")",
+                            R"(<Int32 name="count" valueReference="8" causality="output" variability="continuous")"),
+              "continuous-non-float", Severity::Error, "2.4.7.4"));
 }
 
 TEST(Fmi3Rules, AllowOnlyTheInitialOfTheTable) {
@@ -308,18 +312,21 @@ TEST(Fmi3Rules, AllowOnlyTheInitialOfTheTable) {
   EXPECT_TRUE(reports(findingsOfXml(R"(causality="independent" variability="continuous")",
                                     R"(causality="independent" variability="continuous" initial="exact")"),
                       "initial-allowed", Severity::Error, "2.4.7.5"));
-  EXPECT_TRUE(reports(findingsOfXml(R"(causality="input" start="true")", R"(causality="input" initial="approx" start="true")"),
-                      "initial-allowed", Severity::Error, "2.4.7.5"));
+  EXPECT_TRUE(
+      reports(findingsOfXml(R"(causality="input" start="true")", R"(causality="input" initial="approx" start="true")"),
+              "initial-allowed", Severity::Error, "2.4.7.5"));
   // FMI 3.0 lists exact for inputs (FMI 2.0 forbade initial on an input).
-  const auto exactInput = findingsOfXml(R"(causality="input" start="true")", R"(causality="input" initial="exact" start="true")");
+  const auto exactInput =
+      findingsOfXml(R"(causality="input" start="true")", R"(causality="input" initial="exact" start="true")");
   EXPECT_TRUE(exactInput.empty()) << formatFindings(exactInput);
 }
 
 TEST(Fmi3Rules, RequireAStartForInputsParametersConstantsAndExactValues) {
   EXPECT_TRUE(reports(findingsOfXml(R"(causality="input" start="true")", R"(causality="input")"), "start-required",
                       Severity::Error, "2.4.7.5"));
-  EXPECT_TRUE(reports(findingsOfXml(R"(variability="fixed" start="2" min="1" max="4")", R"(variability="fixed" min="1" max="4")"),
-                      "start-required", Severity::Error, "2.4.7.5"));
+  EXPECT_TRUE(reports(
+      findingsOfXml(R"(variability="fixed" start="2" min="1" max="4")", R"(variability="fixed" min="1" max="4")"),
+      "start-required", Severity::Error, "2.4.7.5"));
   EXPECT_TRUE(reports(findingsOfXml(R"(variability="constant" start="9.81")", R"(variability="constant")"),
                       "start-required", Severity::Error, "2.4.7.5"));
   EXPECT_TRUE(reports(findingsOfXml(R"(initial="exact" unit="rad" displayUnit="deg" start="0")",
@@ -338,8 +345,8 @@ TEST(Fmi3Rules, ForbidAStartForCalculatedAndIndependentVariables) {
 TEST(Fmi3Rules, RequireOneStartValueOrOnePerElement) {
   // torque has n = 2 elements (n's start), matrix 2 x 2 = 4.
   EXPECT_TRUE(reports(findingsOfXml(R"(start="0 0")", R"(start="0 0 0")"), "start-count", Severity::Error, "2.4.7.5"));
-  EXPECT_TRUE(reports(findingsOfXml(R"(start="1 0 0 1")", R"(start="1 0 0")"), "start-count", Severity::Error,
-                      "2.4.7.5"));
+  EXPECT_TRUE(
+      reports(findingsOfXml(R"(start="1 0 0 1")", R"(start="1 0 0")"), "start-count", Severity::Error, "2.4.7.5"));
   EXPECT_TRUE(reports(findingsOfXml(R"(start="1" min="0" max="10")", R"(start="1 2" min="0" max="10")"), "start-count",
                       Severity::Error, "2.4.7.5"));
   // "If only a single value is given for a multi-dimensional array, all values ... are equal to this value."
@@ -373,22 +380,28 @@ TEST(Fmi3Rules, RequireDimensionsOfPositiveSizeFromUInt64StructuralParameters) {
 }
 
 TEST(Fmi3Rules, KeepStructuralParametersAndClocksScalar) {
-  EXPECT_TRUE(reports(findingsOfXml(R"(start="2" min="1" max="4"/>)", R"(start="2" min="1" max="4"><Dimension start="1"/></UInt64>)"),
-                      "structural-parameter", Severity::Error, "2.4.7.4"));
+  EXPECT_TRUE(reports(
+      findingsOfXml(R"(start="2" min="1" max="4"/>)", R"(start="2" min="1" max="4"><Dimension start="1"/></UInt64>)"),
+      "structural-parameter", Severity::Error, "2.4.7.4"));
   EXPECT_TRUE(reports(findingsOfXml(R"(shiftDecimal="0"/>)", R"(shiftDecimal="0"><Dimension start="2"/></Clock>)"),
                       "clock-scalar", Severity::Error, "2.2.8.2"));
 }
 
 TEST(Fmi3Rules, RequireTheDerivativeToNameAFloatVariable) {
-  EXPECT_TRUE(reports(findingsOfXml(R"(derivative="3")", R"(derivative="99")"), "derivative", Severity::Error, "2.4.7.5"));
-  EXPECT_TRUE(reports(findingsOfXml(R"(derivative="3")", R"(derivative="8")"), "derivative", Severity::Error, "2.4.7.5"));
-  EXPECT_TRUE(reports(findingsOfXml(R"(derivative="3")", R"(derivative="4")"), "derivative", Severity::Error, "2.4.7.5"));
-  EXPECT_TRUE(reports(findingsOfXml(R"(causality="output" clocks="7")", R"(causality="output" clocks="7" derivative="3")"),
-                      "derivative", Severity::Error, "2.4.7.5"));
+  EXPECT_TRUE(
+      reports(findingsOfXml(R"(derivative="3")", R"(derivative="99")"), "derivative", Severity::Error, "2.4.7.5"));
+  EXPECT_TRUE(
+      reports(findingsOfXml(R"(derivative="3")", R"(derivative="8")"), "derivative", Severity::Error, "2.4.7.5"));
+  EXPECT_TRUE(
+      reports(findingsOfXml(R"(derivative="3")", R"(derivative="4")"), "derivative", Severity::Error, "2.4.7.5"));
+  EXPECT_TRUE(
+      reports(findingsOfXml(R"(causality="output" clocks="7")", R"(causality="output" clocks="7" derivative="3")"),
+              "derivative", Severity::Error, "2.4.7.5"));
 }
 
 TEST(Fmi3Rules, RequireClocksToNameClocksOfDiscreteOrTunableVariables) {
-  EXPECT_TRUE(reports(findingsOfXml(R"(clocks="7")", R"(clocks="99")"), "clocks-attribute", Severity::Error, "2.4.7.4"));
+  EXPECT_TRUE(
+      reports(findingsOfXml(R"(clocks="7")", R"(clocks="99")"), "clocks-attribute", Severity::Error, "2.4.7.4"));
   EXPECT_TRUE(reports(findingsOfXml(R"(clocks="7")", R"(clocks="5")"), "clocks-attribute", Severity::Error, "2.4.7.4"));
   EXPECT_TRUE(reports(findingsOfXml(R"(derivative="3")", R"(derivative="3" clocks="7")"), "clocks-attribute",
                       Severity::Error, "2.4.7.4"));
@@ -414,24 +427,25 @@ TEST(Fmi3Rules, RequireClockCausalityVariabilityAndIntervalVariability) {
 }
 
 TEST(Fmi3Rules, RequireANonNegativeShiftOnlyForPeriodicClocks) {
-  EXPECT_TRUE(reports(findingsOfXml(R"(shiftDecimal="0")", R"(shiftDecimal="-1")"), "clock-shift", Severity::Error,
-                      "2.4.4"));
-  EXPECT_TRUE(reports(findingsOfXml(R"(intervalVariability="fixed" intervalDecimal="0.01")",
-                                    R"(intervalVariability="triggered")"),
-                      "clock-shift", Severity::Error, "2.4.4"));
-  EXPECT_TRUE(reports(findingsOfXml(R"(intervalVariability="fixed" intervalDecimal="0.01")",
-                                    R"(intervalVariability="countdown")"),
-                      "clock-shift", Severity::Error, "2.4.4"));
+  EXPECT_TRUE(
+      reports(findingsOfXml(R"(shiftDecimal="0")", R"(shiftDecimal="-1")"), "clock-shift", Severity::Error, "2.4.4"));
+  EXPECT_TRUE(reports(
+      findingsOfXml(R"(intervalVariability="fixed" intervalDecimal="0.01")", R"(intervalVariability="triggered")"),
+      "clock-shift", Severity::Error, "2.4.4"));
+  EXPECT_TRUE(reports(
+      findingsOfXml(R"(intervalVariability="fixed" intervalDecimal="0.01")", R"(intervalVariability="countdown")"),
+      "clock-shift", Severity::Error, "2.4.4"));
 }
 
 TEST(Fmi3Rules, AllowIntermediateUpdateOnlyOnContinuousNonClockVariables) {
-  EXPECT_TRUE(reports(findingsOfXml(R"(clocks="7")", R"(clocks="7" intermediateUpdate="true")"),
-                      "intermediate-update", Severity::Error, "2.4.7.4"));
+  EXPECT_TRUE(reports(findingsOfXml(R"(clocks="7")", R"(clocks="7" intermediateUpdate="true")"), "intermediate-update",
+                      Severity::Error, "2.4.7.4"));
   EXPECT_TRUE(reports(findingsOfXml(R"(shiftDecimal="0")", R"(shiftDecimal="0" intermediateUpdate="true")"),
                       "intermediate-update", Severity::Error, "2.4.7.4"));
-  EXPECT_TRUE(checkFmi3Rules(parseFmi3ModelDescription(
-                                 validXmlWith(R"(initial="exact" unit="rad")", R"(initial="exact" intermediateUpdate="true" unit="rad")")))
-                  .empty());
+  EXPECT_TRUE(
+      checkFmi3Rules(parseFmi3ModelDescription(validXmlWith(R"(initial="exact" unit="rad")",
+                                                            R"(initial="exact" intermediateUpdate="true" unit="rad")")))
+          .empty());
 }
 
 TEST(Fmi3Rules, AllowReinitOnlyOnAContinuousState) {
@@ -442,8 +456,8 @@ TEST(Fmi3Rules, AllowReinitOnlyOnAContinuousState) {
 
 TEST(Fmi3Rules, RequireStatesAndEventIndicatorsToBeLocalOrOutput) {
   // der(angle) made the derivative of the input torque: a continuous state that is an input.
-  EXPECT_TRUE(reports(findingsOfXml(R"(derivative="3")", R"(derivative="2")"), "state-causality", Severity::Error,
-                      "2.4.7.4"));
+  EXPECT_TRUE(
+      reports(findingsOfXml(R"(derivative="3")", R"(derivative="2")"), "state-causality", Severity::Error, "2.4.7.4"));
   EXPECT_TRUE(reports(findingsAfter([](auto& d) { d.modelStructure.eventIndicators.front().valueReference = 2; }),
                       "state-causality", Severity::Error, "2.4.7.4"));
 }
@@ -486,12 +500,14 @@ TEST(Fmi3Rules, RequireEveryOutputAndOnlyOutputsInOutput) {
 }
 
 TEST(Fmi3Rules, RequireStateDerivativesToBeContinuousFloatsWithDerivative) {
-  EXPECT_TRUE(reports(findingsOfXml(R"(<ContinuousStateDerivative valueReference="4")", R"(<ContinuousStateDerivative valueReference="3")"),
+  EXPECT_TRUE(reports(findingsOfXml(R"(<ContinuousStateDerivative valueReference="4")",
+                                    R"(<ContinuousStateDerivative valueReference="3")"),
                       "continuous-state-derivative", Severity::Error, "2.4.8"));
 }
 
 TEST(Fmi3Rules, RequireClockedStatesToBeDiscreteClockedNonClocks) {
-  EXPECT_TRUE(reports(findingsOfXml(R"(<InitialUnknown valueReference="6")", R"(<ClockedState valueReference="3"/><InitialUnknown valueReference="6")"),
+  EXPECT_TRUE(reports(findingsOfXml(R"(<InitialUnknown valueReference="6")",
+                                    R"(<ClockedState valueReference="3"/><InitialUnknown valueReference="6")"),
                       "clocked-state", Severity::Error, "2.4.8"));
   const auto clocked = findingsOfXml(R"(<InitialUnknown valueReference="6")",
                                      R"(<ClockedState valueReference="8"/><InitialUnknown valueReference="6")");
@@ -499,23 +515,27 @@ TEST(Fmi3Rules, RequireClockedStatesToBeDiscreteClockedNonClocks) {
 }
 
 TEST(Fmi3Rules, RequireEventIndicatorsToBeContinuousFloats) {
-  EXPECT_TRUE(reports(findingsOfXml(R"(<EventIndicator valueReference="3"/>)", R"(<EventIndicator valueReference="8"/>)"),
-                      "event-indicator", Severity::Error, "2.4.8"));
+  EXPECT_TRUE(
+      reports(findingsOfXml(R"(<EventIndicator valueReference="3"/>)", R"(<EventIndicator valueReference="8"/>)"),
+              "event-indicator", Severity::Error, "2.4.8"));
 }
 
 TEST(Fmi3Rules, RequireExactlyTheInitialUnknownsOnce) {
   EXPECT_TRUE(reports(findingsOfXml(R"(<InitialUnknown valueReference="6" dependencies="5"/>)", ""), "initial-unknowns",
                       Severity::Error, "2.4.8"));
   // gain is a parameter with initial exact: a Known, not an unknown.
-  EXPECT_TRUE(reports(findingsOfXml(R"(<InitialUnknown valueReference="6" dependencies="5"/>)",
-                                    R"(<InitialUnknown valueReference="6" dependencies="5"/><InitialUnknown valueReference="5"/>)"),
-                      "initial-unknowns", Severity::Error, "2.4.8"));
-  EXPECT_TRUE(reports(findingsOfXml(R"(<InitialUnknown valueReference="6" dependencies="5"/>)",
-                                    R"(<InitialUnknown valueReference="6" dependencies="5"/><InitialUnknown valueReference="6"/>)"),
-                      "initial-unknowns", Severity::Error, "2.4.8"));
+  EXPECT_TRUE(reports(
+      findingsOfXml(R"(<InitialUnknown valueReference="6" dependencies="5"/>)",
+                    R"(<InitialUnknown valueReference="6" dependencies="5"/><InitialUnknown valueReference="5"/>)"),
+      "initial-unknowns", Severity::Error, "2.4.8"));
+  EXPECT_TRUE(reports(
+      findingsOfXml(R"(<InitialUnknown valueReference="6" dependencies="5"/>)",
+                    R"(<InitialUnknown valueReference="6" dependencies="5"/><InitialUnknown valueReference="6"/>)"),
+      "initial-unknowns", Severity::Error, "2.4.8"));
   // count is clocked: "clocked variables that the FMU wishes to initialize" may be listed.
-  const auto clocked = findingsOfXml(R"(<InitialUnknown valueReference="6" dependencies="5"/>)",
-                                     R"(<InitialUnknown valueReference="6" dependencies="5"/><InitialUnknown valueReference="8"/>)");
+  const auto clocked =
+      findingsOfXml(R"(<InitialUnknown valueReference="6" dependencies="5"/>)",
+                    R"(<InitialUnknown valueReference="6" dependencies="5"/><InitialUnknown valueReference="8"/>)");
   EXPECT_TRUE(clocked.empty()) << formatFindings(clocked);
 }
 
