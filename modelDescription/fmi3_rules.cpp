@@ -500,10 +500,21 @@ void checkReferences(const Fmi3ModelDescription& d, const Index& index, const Fm
               "intermediateUpdate on a " + std::string(toString(variabilityOf(v))) +
                   " variable: \"Only continuous-time variables can have intermediateUpdate = true\"");
   }
-  if (v.reinit && !index.states.count(v.valueReference))
-    r.error("reinit", "2.4.7.5", location,
-            "reinit \"May only be present for a continuous-time state\" (a variable that a "
-            "ContinuousStateDerivative's derivative attribute names)");
+  // The continuous states are known from ContinuousStateDerivative, which a Model Exchange FMU
+  // must list completely (2.4.8); without Model Exchange reinit is "ignored" and the list may be
+  // incomplete, so there a reinit elsewhere is only a warning.
+  if (v.reinit && !index.states.count(v.valueReference)) {
+    const std::string message =
+        "reinit \"May only be present for a continuous-time state\" (a variable that a "
+        "ContinuousStateDerivative's derivative attribute names)";
+    if (d.modelExchange)
+      r.error("reinit", "2.4.7.5", location, message);
+    else
+      r.add("reinit", "2.4.7.5", Severity::Warning, location,
+            message +
+                " (a warning: without ModelExchange reinit is \"ignored\", and the states need not all be "
+                "listed)");
+  }
   if ((index.states.count(v.valueReference) || index.eventIndicators.count(v.valueReference)) &&
       v.causality != Fmi3Causality::Local && v.causality != Fmi3Causality::Output)
     r.error("state-causality", "2.4.7.4", location,

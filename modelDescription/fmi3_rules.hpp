@@ -28,6 +28,7 @@
 //            forbidden (initial calculated, independent); as many start values as elements (or
 //            one) where the extents are known; unit and displayUnit declared in UnitDefinitions;
 //            derivative naming an existing float variable; reinit only on a continuous state
+//            (a warning without ModelExchange, where reinit is ignored)
 //   2.4.7.5.1 names valid under variableNamingConvention (names.hpp)
 //   2.2.8.2  Clocks scalar; output and local Clocks triggered; shiftDecimal only on periodic Clocks
 //   2.4.8    Outputs: every output listed, only outputs; ContinuousStateDerivative: continuous

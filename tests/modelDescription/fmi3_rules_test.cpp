@@ -449,8 +449,17 @@ TEST(Fmi3Rules, AllowIntermediateUpdateOnlyOnContinuousNonClockVariables) {
 }
 
 TEST(Fmi3Rules, AllowReinitOnlyOnAContinuousState) {
-  EXPECT_TRUE(reports(findingsOfXml(R"(start="1" min="0" max="10")", R"(start="1" min="0" max="10" reinit="true")"),
+  // With ModelExchange every state is listed (2.4.8): a reinit elsewhere is an error.
+  EXPECT_TRUE(reports(findingsAfter([](auto& d) {
+                        d.modelExchange = ModelExchangeInterface{"Valid"};
+                        named(d, "gain").reinit = true;
+                      }),
                       "reinit", Severity::Error, "2.4.7.5"));
+  // Without it reinit is "ignored" and the list of states may be incomplete: a warning.
+  const auto coSimulationOnly =
+      findingsOfXml(R"(start="1" min="0" max="10")", R"(start="1" min="0" max="10" reinit="true")");
+  EXPECT_TRUE(reports(coSimulationOnly, "reinit", Severity::Warning, "2.4.7.5"));
+  EXPECT_TRUE(passes(coSimulationOnly));
   EXPECT_TRUE(findingsOfXml(R"(initial="exact" unit="rad")", R"(initial="exact" reinit="true" unit="rad")").empty());
 }
 
