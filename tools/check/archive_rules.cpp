@@ -36,6 +36,21 @@ std::vector<Finding> checkArchiveEntries(const std::vector<importer::ArchiveEntr
                                       "a password"));
     }
   }
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    const importer::ArchiveEntry& entry = entries[i];
+    const bool earlier = std::any_of(entries.begin(), entries.begin() + static_cast<std::ptrdiff_t>(i),
+                                     [&](const importer::ArchiveEntry& e) { return e.name == entry.name; });
+    if (!earlier) continue;
+    if (importer::isIdenticalRepeat(entries, i))
+      findings.push_back(warningFinding("archive-duplicate-entry", "2.3", entryLocation(entry.name),
+                                        "appears twice with the same size and CRC-32 (a warning: the copies are "
+                                        "identical, so every importer extracts the same file, but an archive tool "
+                                        "may refuse or ask which to keep)"));
+    else
+      findings.push_back(errorFinding("archive-duplicate-entry", "2.3", entryLocation(entry.name),
+                                      "appears twice with different contents: importers differ in which copy they "
+                                      "keep, so the FMU is not one thing"));
+  }
   if (!hasFileEntry(entries, kModelDescriptionEntry)) {
     findings.push_back(errorFinding("model-description-present", "2.3", "archive",
                                     "there is no modelDescription.xml at the top level of the archive"));

@@ -8,6 +8,8 @@
 //   archive-entry-kind  no symbolic links or special files: the archive holds the files of the
 //                       FMU's pre-defined structure, and a safe importer refuses links
 //   archive-encryption  no encrypted entries: no importer could read them
+//   archive-duplicate-entry  a name that appears twice: identical copies (same size and CRC-32)
+//                       are a warning and extracted once, different contents an error
 //   model-description-present  modelDescription.xml at the top level ("required file")
 //   binary-present      the binary of this program's platform (binaries/linux64/<modelIdentifier>.so
 //                       on x86-64 Linux, tools/importer/platform.hpp) for every declared interface; an

@@ -138,6 +138,7 @@ ArchiveEntry describeEntry(zip_t* archive, zip_uint64_t index, const std::filesy
   entry.compressedSize = (stat.valid & ZIP_STAT_COMP_SIZE) != 0 ? stat.comp_size : 0;
   entry.encrypted =
       (stat.valid & ZIP_STAT_ENCRYPTION_METHOD) != 0 && stat.encryption_method != ZIP_EM_NONE;
+  entry.crc = (stat.valid & ZIP_STAT_CRC) != 0 ? stat.crc : 0;
   return entry;
 }
 
@@ -368,8 +369,20 @@ void extractArchive(const std::filesystem::path& archive, const std::filesystem:
 
   Extractor extractor(archive, handle.get(), root, limits);
   for (zip_uint64_t index = 0; index < count; ++index) {
+    if (isIdenticalRepeat(entries, static_cast<std::size_t>(index))) continue;
     extractor.extract(index, entries[static_cast<std::size_t>(index)]);
   }
+}
+
+bool isIdenticalRepeat(const std::vector<ArchiveEntry>& entries, std::size_t position) {
+  const ArchiveEntry& e = entries[position];
+  for (std::size_t i = 0; i < position; ++i) {
+    const ArchiveEntry& earlier = entries[i];
+    if (earlier.name == e.name && earlier.kind == e.kind && earlier.declaredSize == e.declaredSize &&
+        earlier.crc == e.crc)
+      return true;
+  }
+  return false;
 }
 
 }  // namespace flexarm::importer

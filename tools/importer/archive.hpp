@@ -27,7 +27,13 @@ struct ArchiveEntry {
   std::uint64_t declaredSize = 0;   // uncompressed size claimed by the central directory
   std::uint64_t compressedSize = 0;
   bool encrypted = false;
+  std::uint32_t crc = 0;            // CRC-32 of the uncompressed data, from the central directory
 };
+
+// True when `entry` repeats an earlier entry of `entries` (before index `position`) exactly: the
+// same name, kind, size and CRC-32. Such a copy adds nothing (the Reference FMUs 3.0's Roberts.fmu
+// carries one), so extraction skips it; a repeated name with other contents stays an error.
+bool isIdenticalRepeat(const std::vector<ArchiveEntry>& entries, std::size_t position);
 
 // Every entry of the archive, unsafe ones included, for a checker to judge. Throws
 // flexarm::Error(Io) for a missing file and flexarm::Error(Parse) for a file that is not a zip,
