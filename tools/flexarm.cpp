@@ -109,6 +109,7 @@ int packCommand(const PackCommand& command) {
 int checkCommand(const CheckCommand& command) {
   flexarm::check::CheckOptions options;
   options.schemaFolder = command.schemaFolder;
+  options.fmi3SchemaFolder = command.fmi3SchemaFolder;
   options.referenceFile = command.referenceFile;
   options.inputFile = command.inputFile;
   options.optionsFile = command.optionsFile;

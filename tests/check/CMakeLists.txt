@@ -104,6 +104,33 @@ flexarm_add_check_test(cross_check_sets_test FMUS LIBS flexarm_crosscheck_sets)
 flexarm_add_check_test(check_executable_test FMUS EXECUTABLE)
 flexarm_add_check_test(reference_fmus_check_test EXECUTABLE)
 flexarm_add_check_test(broken_reference_fmus_test SOURCES ${PROJECT_SOURCE_DIR}/tests/tools/zip_builder.cpp)
+# FMI 3.0: the Reference FMUs 3.0, the project's FMI 3.0 FMUs, broken copies, and the binaries of
+# rogue/rogue_dahlquist3.c (one broken runtime rule each), which the test packs with the
+# Reference FMU Dahlquist 3.0's description: ${rogue3_dir}/<name>/Dahlquist.so.
+set(rogue3_dir ${CMAKE_CURRENT_BINARY_DIR}/rogue3)
+flexarm_add_check_test(fmi3_check_test FMUS SOURCES ${PROJECT_SOURCE_DIR}/tests/tools/zip_builder.cpp)
+foreach(rogue strict ACCEPTS_ANY_TOKEN STEPS_PAST_STOP FORGETS_STATE COMPUTES_ON_READ ALLOWS_ANY_CALL)
+  string(TOLOWER ${rogue} name)
+  add_library(rogue3_${name} SHARED ${CMAKE_CURRENT_SOURCE_DIR}/rogue/rogue_dahlquist3.c)
+  set_target_properties(rogue3_${name} PROPERTIES PREFIX "" OUTPUT_NAME Dahlquist
+    LIBRARY_OUTPUT_DIRECTORY ${rogue3_dir}/${name} C_VISIBILITY_PRESET hidden)
+  if(NOT rogue STREQUAL "strict")
+    target_compile_definitions(rogue3_${name} PRIVATE ROGUE3_${rogue})
+  endif()
+  target_link_libraries(rogue3_${name} PRIVATE flexarm_fmi3_headers m)
+  add_dependencies(fmi3_check_test rogue3_${name})
+endforeach()
+target_compile_definitions(fmi3_check_test PRIVATE
+  "FLEXARM_ROGUE3_DIR=\"${rogue3_dir}\""
+  "FLEXARM_REFERENCE_FMU3_DIR=\"${PROJECT_SOURCE_DIR}/../shared/reference-fmus/3.0\""
+  "FLEXARM_FMI3_STANDARD_DIR=\"${FLEXARM_FMI3_STANDARD_DIR}\"")
+get_property(flexarm_project_fmus GLOBAL PROPERTY FLEXARM_FMUS)
+foreach(id ${flexarm_project_fmus})
+  add_dependencies(fmi3_check_test ${id}_fmi3_fmu)
+endforeach()
+if(FLEXARM_CROSS)
+  target_compile_definitions(fmi3_check_test PRIVATE FLEXARM_CROSS_PLATFORMS)
+endif()
 # tests/master/subprocess.hpp brings the master's test paths along.
 target_compile_definitions(check_executable_test PRIVATE
   "FLEXARM_MASTER_TEST_FMU_DIR=\"${FLEXARM_MASTER_TEST_FMU_DIR}\"" "FLEXARM_SCENARIO_DIR=\"${FLEXARM_SCENARIO_DIR}\"")

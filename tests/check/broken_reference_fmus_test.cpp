@@ -113,8 +113,8 @@ const std::vector<BrokenCopy>& brokenCopies() {
        },
        {"binary-present"}},
       // ---- description (section 2.2) ----
-      {"FmiVersionThree", "Dahlquist", "fmiVersion is \"2.0\"",
-       [](Entries& e) { description(e) = replaced(description(e), "fmiVersion=\"2.0\"", "fmiVersion=\"3.0\""); },
+      {"FmiVersionFour", "Dahlquist", "fmiVersion is \"2.0\"",
+       [](Entries& e) { description(e) = replaced(description(e), "fmiVersion=\"2.0\"", "fmiVersion=\"4.0\""); },
        {"fmi-version"}},
       {"NotWellFormedXml", "Dahlquist", "the description is XML",
        [](Entries& e) { description(e) = replaced(description(e), "</fmiModelDescription>", ""); },

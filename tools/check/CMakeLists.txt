@@ -26,10 +26,15 @@ add_library(flexarm_check STATIC
   call_sequence_probes.cpp
   model_exchange_drive.cpp
   runtime_stages.cpp
+  fmi3_session.cpp
+  fmi3_binary_checks.cpp
+  fmi3_runtime.cpp
+  fmi3_check.cpp
   check_fmu.cpp)
 target_include_directories(flexarm_check PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(flexarm_check PRIVATE
-  FLEXARM_CHECK_DEFAULT_SCHEMA_DIR="${FLEXARM_FMI2_SCHEMA_DIR}")
+  FLEXARM_CHECK_DEFAULT_SCHEMA_DIR="${FLEXARM_FMI2_SCHEMA_DIR}"
+  FLEXARM_CHECK_DEFAULT_FMI3_SCHEMA_DIR="${FLEXARM_FMI3_STANDARD_DIR}/schema")
 target_link_libraries(flexarm_check
   PUBLIC flexarm_importer flexarm_md_xml
   PRIVATE flexarm_ssp SUNDIALS::cvode_static flexarm_warnings)

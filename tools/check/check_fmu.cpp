@@ -10,6 +10,7 @@
 #include "tools/check/cross_check_files.hpp"
 #include "tools/check/description_checks.hpp"
 #include "tools/check/experiment.hpp"
+#include "tools/check/fmi3_check.hpp"
 #include "tools/check/fmi2_interfaces.hpp"
 #include "tools/check/fmu_session.hpp"
 #include "tools/check/platform_binaries.hpp"
@@ -121,10 +122,16 @@ CheckReport checkFmu(const fs::path& fmu, const CheckOptions& options) {
     findings.push_back(errorFinding("archive-readable", "2.3", kModelDescriptionEntry, e.what()));
     return report;
   }
-  if (const auto version = declaredFmiVersion(xml); version && *version != "2.0") {
+  if (const auto version = declaredFmiVersion(xml); version && *version == "3.0") {
+    // The archive rules are the same ZIP rules; FMI 3.0 states them in section 2.5.
+    for (Finding& f : findings)
+      if (f.section == "2.3") f = inFmi3(std::move(f)), f.section = "2.5";
+    checkFmi3Fmu(fmu, xml, entries, safeArchive, options, start, report);
+    return report;
+  } else if (version && *version != "2.0") {
     findings.push_back(errorFinding("fmi-version", "2.2.1", "fmiModelDescription",
                                     "fmiVersion is '" + *version +
-                                        "'; this is not an FMI 2.0 FMU, so none of the FMI 2.0 checks apply"));
+                                        "'; flexarm checks FMI 2.0 and 3.0 FMUs, so none of the checks apply"));
     report.stages.push_back("description: FMI " + *version + "; nothing else checked");
     return report;
   }

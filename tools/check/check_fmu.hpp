@@ -1,6 +1,7 @@
 #pragma once
 // `flexarm check FMU`: the compliance check of any FMI 2.0 FMU, co-simulation or Model Exchange
-// or both, stage by stage (each stage's rules are listed in its header):
+// or both, stage by stage (each stage's rules are listed in its header); an FMI 3.0 FMU goes
+// through the same stages with the FMI 3.0 rules after the archive stage (fmi3_check.hpp):
 //   0. schema        schema_location.hpp           (which XSD validates the description)
 //   1. archive       archive_rules.hpp             (FMI 2.0 section 2.3)
 //   2. description   description_checks.hpp        (section 2.2: version, XSD, semantic rules)
@@ -35,6 +36,8 @@ namespace flexarm::check {
 struct CheckOptions {
   // --schema; without it the search of schema_location.hpp.
   std::optional<std::filesystem::path> schemaFolder;
+  // --fmi3-schema, for FMI 3.0 FMUs (fmi3_check.hpp); without it the same search for the 3.0 XSD.
+  std::optional<std::filesystem::path> fmi3SchemaFolder;
   std::optional<std::filesystem::path> referenceFile;  // <Model>_ref.csv
   std::optional<std::filesystem::path> inputFile;      // <Model>_in.csv (else next to the reference)
   std::optional<std::filesystem::path> optionsFile;    // <Model>_ref.opt (else next to the reference)

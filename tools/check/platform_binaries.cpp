@@ -83,39 +83,46 @@ std::string binaryFormatMismatch(const importer::PlatformFolder& platform, const
   return {};
 }
 
-PlatformSummary checkPlatformBinaries(const md::ModelDescription& description,
-                                      const std::vector<importer::ArchiveEntry>& entries,
-                                      const std::function<std::string(const std::string&)>& readEntry) {
-  std::vector<std::string> identifiers;
-  if (description.coSimulation) identifiers.push_back(description.coSimulation->modelIdentifier);
-  if (description.modelExchange &&
-      std::find(identifiers.begin(), identifiers.end(), description.modelExchange->modelIdentifier) == identifiers.end())
-    identifiers.push_back(description.modelExchange->modelIdentifier);
+const PlatformConvention kFmi2Platforms{
+    [](std::string_view name) { return importer::findPlatformFolder(name); }, importer::kHostPlatform, "2.3", "2.0",
+    "a platform folder of FMI 2.0 (win32, win64, linux32, linux64, darwin32, darwin64) nor an FMI 3.0 platform tuple "
+    "flexarm knows (aarch64-linux, aarch64-darwin)"};
 
+const PlatformConvention kFmi3Platforms{
+    [](std::string_view name) { return importer::findFmi3PlatformTuple(name); }, importer::kHostPlatformTuple,
+    "2.5.1.4.1", "3.0",
+    "a platform tuple <arch>-<sys> of FMI 3.0 (arch aarch32, aarch64, x86, x86_64; sys darwin, linux, windows)"};
+
+PlatformSummary checkPlatformBinaries(const std::vector<std::string>& identifiers,
+                                      const std::vector<importer::ArchiveEntry>& entries,
+                                      const std::function<std::string(const std::string&)>& readEntry,
+                                      const PlatformConvention& convention) {
   PlatformSummary summary;
+  const auto add = [&](Finding finding) {
+    finding.standard = convention.standard;
+    summary.findings.push_back(std::move(finding));
+  };
   std::string shown;
   for (const std::string& name : declaredPlatforms(entries)) {
     const std::string location = "folder 'binaries/" + name + "/'";
     if (!shown.empty()) shown += ", ";
-    const importer::PlatformFolder* platform = importer::findPlatformFolder(name);
+    const importer::PlatformFolder* platform = convention.find(name);
     if (platform == nullptr) {
-      summary.findings.push_back(warningFinding(
-          "platform-folder", "2.3", location,
-          "is not a platform folder of FMI 2.0 (win32, win64, linux32, linux64, darwin32, darwin64) nor an FMI 3.0 "
-          "platform tuple flexarm knows (aarch64-linux, aarch64-darwin); importers look for their own platform's "
-          "folder only, so none will load what it holds"));
+      add(warningFinding("platform-folder", convention.section, location,
+                         std::string("is not ") + convention.knownFolders +
+                             "; importers look for their own platform's folder only, so none will load what it holds"));
       shown += name + " (unknown)";
       continue;
     }
-    const bool host = platform->name == importer::kHostPlatform;
+    const bool host = platform->name == convention.hostFolder;
     std::string what = host ? "this program's, loaded below" : "";
     for (const std::string& id : identifiers) {
       const std::string entry = importer::binaryEntryName(*platform, id);
       if (!hasFileEntry(entries, entry)) {
         // The host platform's missing binary is binary-present's finding.
         if (!host) {
-          summary.findings.push_back(errorFinding(
-              "platform-binary-missing", "2.3", "entry '" + entry + "'",
+          add(errorFinding(
+              "platform-binary-missing", convention.section, "entry '" + entry + "'",
               "is missing: the FMU has a binaries/" + name + "/ folder, so it declares that platform, but an "
               "importer there looks for this file (modelIdentifier '" + id + "') and cannot load the FMU"));
         }
@@ -130,9 +137,9 @@ PlatformSummary checkPlatformBinaries(const md::ModelDescription& description,
         mismatch = std::string("unreadable (") + e.what() + ")";
       }
       if (!mismatch.empty()) {
-        summary.findings.push_back(errorFinding("platform-binary-format", "2.3", "entry '" + entry + "'",
-                                                "is " + mismatch + "; a binary in binaries/" + name +
-                                                    "/ must be a shared library for that platform"));
+        add(errorFinding("platform-binary-format", convention.section, "entry '" + entry + "'",
+                         "is " + mismatch + "; a binary in binaries/" + name +
+                             "/ must be a shared library for that platform"));
         what = "wrong format";
       } else if (what.empty()) {
         what = platform->format == importer::BinaryFormat::Elf ? "ELF header checked"
@@ -144,6 +151,17 @@ PlatformSummary checkPlatformBinaries(const md::ModelDescription& description,
   }
   summary.stage = "platforms: " + (shown.empty() ? std::string("none (no binaries/ folder)") : shown);
   return summary;
+}
+
+PlatformSummary checkPlatformBinaries(const md::ModelDescription& description,
+                                      const std::vector<importer::ArchiveEntry>& entries,
+                                      const std::function<std::string(const std::string&)>& readEntry) {
+  std::vector<std::string> identifiers;
+  if (description.coSimulation) identifiers.push_back(description.coSimulation->modelIdentifier);
+  if (description.modelExchange &&
+      std::find(identifiers.begin(), identifiers.end(), description.modelExchange->modelIdentifier) == identifiers.end())
+    identifiers.push_back(description.modelExchange->modelIdentifier);
+  return checkPlatformBinaries(identifiers, entries, readEntry, kFmi2Platforms);
 }
 
 }  // namespace flexarm::check

@@ -32,6 +32,23 @@ struct PlatformSummary {
   std::string stage;  // "platforms: aarch64-linux (ELF header checked), linux64 (this program's, ...), ..."
 };
 
+// What differs between the versions: the folder names, this program's folder, the section.
+struct PlatformConvention {
+  const importer::PlatformFolder* (*find)(std::string_view name);
+  std::string_view hostFolder;
+  const char* section;        // "2.3"
+  const char* standard;       // "2.0"
+  const char* knownFolders;   // the names the "platform-folder" warning lists
+};
+extern const PlatformConvention kFmi2Platforms;  // FMI 2.0 section 2.3 (and the tuples it refers to)
+extern const PlatformConvention kFmi3Platforms;  // FMI 3.0 section 2.5.1.4.1
+
+// The binaries of every declared platform for these model identifiers (one per interface).
+PlatformSummary checkPlatformBinaries(const std::vector<std::string>& modelIdentifiers,
+                                      const std::vector<importer::ArchiveEntry>& entries,
+                                      const std::function<std::string(const std::string&)>& readEntry,
+                                      const PlatformConvention& convention);
+
 // readEntry(name) returns an archive entry's bytes (at least its header) or throws flexarm::Error.
 PlatformSummary checkPlatformBinaries(const md::ModelDescription& description,
                                       const std::vector<importer::ArchiveEntry>& entries,

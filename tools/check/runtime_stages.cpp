@@ -259,7 +259,7 @@ bool StageContext::outOfTime(const std::string& part) {
 
 ChildOutcome runStage(StageContext& context, const std::string& rule, const std::string& section,
                       const std::string& location, const std::function<void(ChildChannel&)>& body,
-                      const RowSink& sink) {
+                      const RowSink& sink, const char* standard) {
   ChildOutcome outcome;
   if (context.outOfTime(location)) {
     outcome.end = ChildEnd::OutOfBudget;
@@ -272,9 +272,11 @@ ChildOutcome runStage(StageContext& context, const std::string& rule, const std:
   if (outcome.outOfBudget()) {
     context.outOfTime(location);
   } else if (outcome.failure) {
-    context.report.findings.push_back(errorFinding(
+    Finding failure = errorFinding(
         rule, section, location,
-        "the FMU " + *outcome.failure + (outcome.lastProgress.empty() ? std::string() : " (in " + outcome.lastProgress + ")")));
+        "the FMU " + *outcome.failure + (outcome.lastProgress.empty() ? std::string() : " (in " + outcome.lastProgress + ")"));
+    failure.standard = standard;
+    context.report.findings.push_back(std::move(failure));
   }
   return outcome;
 }

@@ -46,11 +46,11 @@ struct StageContext {
 };
 
 // Runs a child and folds its outcome into the report: its findings; a crash, exit or hang as an
-// error of `rule` naming where it happened; running out of the budget as nothing (outOfTime
+// error of `rule` (a section of `standard`) naming where it happened; running out of the budget as nothing (outOfTime
 // then says so). `sink` gets the rows as they come.
 ChildOutcome runStage(StageContext& context, const std::string& rule, const std::string& section,
                       const std::string& location, const std::function<void(ChildChannel&)>& body,
-                      const RowSink& sink = {});
+                      const RowSink& sink = {}, const char* standard = "2.0");
 
 void runCoSimulationStages(StageContext& context, const RuntimeTarget& target, const CrossCheckInputs& crossCheck);
 void runModelExchangeStages(StageContext& context, const RuntimeTarget& target, const CrossCheckInputs& crossCheck);

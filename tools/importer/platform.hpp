@@ -57,6 +57,29 @@ inline constexpr std::string_view kHostPlatformTuple = "aarch64-linux";
 inline constexpr std::string_view kHostPlatformTuple = "x86_64-linux";
 #endif
 
+// The platform tuples of FMI 3.0 section 2.5.1.4.1 (<arch>-<sys>, arch aarch32, aarch64, x86,
+// x86_64; sys darwin, linux, windows), each with what its binaries are.
+inline constexpr std::array<PlatformFolder, 10> kFmi3PlatformTuples{{
+    {"x86_64-linux", ".so", BinaryFormat::Elf, 62, true},                    // EM_X86_64
+    {"x86-linux", ".so", BinaryFormat::Elf, 3, false},                       // EM_386
+    {"aarch64-linux", ".so", BinaryFormat::Elf, 183, true},                  // EM_AARCH64
+    {"aarch32-linux", ".so", BinaryFormat::Elf, 40, false},                  // EM_ARM
+    {"x86_64-windows", ".dll", BinaryFormat::PortableExecutable, 0x8664, true},
+    {"x86-windows", ".dll", BinaryFormat::PortableExecutable, 0x014c, false},
+    {"aarch64-windows", ".dll", BinaryFormat::PortableExecutable, 0xaa64, true},  // IMAGE_FILE_MACHINE_ARM64
+    {"aarch32-windows", ".dll", BinaryFormat::PortableExecutable, 0x01c4, false}, // IMAGE_FILE_MACHINE_ARMNT
+    {"x86_64-darwin", ".dylib", BinaryFormat::MachO, 0, true},
+    {"aarch64-darwin", ".dylib", BinaryFormat::MachO, 0, true},
+}};
+
+// A platform tuple of FMI 3.0 by name, or nullptr.
+constexpr const PlatformFolder* findFmi3PlatformTuple(std::string_view name) {
+  for (const PlatformFolder& folder : kFmi3PlatformTuples) {
+    if (folder.name == name) return &folder;
+  }
+  return nullptr;
+}
+
 // "binaries/<tuple>/<modelIdentifier><suffix>", the entry of the FMI 3.0 binary this program loads.
 inline std::string hostFmi3BinaryEntryName(const std::string& modelIdentifier) {
   return "binaries/" + std::string(kHostPlatformTuple) + "/" + modelIdentifier + std::string(kSharedLibrarySuffix);

@@ -41,6 +41,8 @@ Command parseCheck(ArgumentCursor& cursor) {
       check.strict = true;
     } else if (name == "--schema") {
       check.schemaFolder = cursor.valueOf(option);
+    } else if (name == "--fmi3-schema") {
+      check.fmi3SchemaFolder = cursor.valueOf(option);
     } else if (name == "--reference") {
       check.referenceFile = cursor.valueOf(option);
     } else if (name == "--input") {

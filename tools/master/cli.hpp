@@ -41,6 +41,7 @@ struct InfoCommand {
 struct CheckCommand {
   std::filesystem::path fmu;
   std::optional<std::filesystem::path> schemaFolder;
+  std::optional<std::filesystem::path> fmi3SchemaFolder;
   std::optional<std::filesystem::path> referenceFile;
   std::optional<std::filesystem::path> inputFile;
   std::optional<std::filesystem::path> optionsFile;
