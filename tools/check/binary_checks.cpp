@@ -19,8 +19,9 @@ std::string shownString(const char* text) {
 
 }  // namespace
 
-void checkBinary(const std::filesystem::path& binary, const std::string& shownPath, Fmi2Interface interface,
-                 ChildChannel& channel) {
+std::optional<importer::SharedLibrary> loadBinaryInChild(const std::filesystem::path& binary,
+                                                         const std::string& shownPath, const char* section,
+                                                         const char* standard, ChildChannel& channel) {
   channel.progress("dlopen " + shownPath);
   std::optional<importer::SharedLibrary> library;
   try {
@@ -29,9 +30,17 @@ void checkBinary(const std::filesystem::path& binary, const std::string& shownPa
     std::string message = e.what();
     const std::string full = binary.string();
     if (const auto at = message.find(full); at != std::string::npos) message.replace(at, full.size(), shownPath);
-    channel.finding(errorFinding("binary-loadable", "2.3", shownPath, message));
-    return;
+    Finding finding = errorFinding("binary-loadable", section, shownPath, message);
+    finding.standard = standard;
+    channel.finding(finding);
   }
+  return library;
+}
+
+void checkBinary(const std::filesystem::path& binary, const std::string& shownPath, Fmi2Interface interface,
+                 ChildChannel& channel) {
+  const std::optional<importer::SharedLibrary> library = loadBinaryInChild(binary, shownPath, "2.3", "2.0", channel);
+  if (!library) return;
   const std::vector<std::string> missing = missingFunctions(*library, interface);
   if (!missing.empty()) {
     std::string names;

@@ -5,6 +5,7 @@
 
 #include "common/error.hpp"
 #include "fmi3/fmi3FunctionTypes.h"
+#include "tools/check/binary_checks.hpp"
 #include "tools/check/finding.hpp"
 #include "tools/importer/fmi3_binary.hpp"
 #include "tools/importer/shared_library.hpp"
@@ -93,17 +94,9 @@ const std::vector<std::string>& fmi3ApiFunctionNames() {
 }
 
 void checkFmi3Binary(const std::filesystem::path& binary, const std::string& shownPath, ChildChannel& channel) {
-  channel.progress("dlopen " + shownPath);
-  std::optional<importer::SharedLibrary> library;
-  try {
-    library.emplace(binary);
-  } catch (const Error& e) {
-    std::string message = e.what();
-    const std::string full = binary.string();
-    if (const auto at = message.find(full); at != std::string::npos) message.replace(at, full.size(), shownPath);
-    channel.finding(inFmi3(errorFinding("binary-loadable", "2.5.1.4", shownPath, message)));
-    return;
-  }
+  const std::optional<importer::SharedLibrary> library =
+      loadBinaryInChild(binary, shownPath, "2.5.1.4", "3.0", channel);
+  if (!library) return;
   std::string missing;
   std::size_t count = 0;
   for (const std::string& name : fmi3ApiFunctionNames()) {

@@ -72,13 +72,7 @@ Fmi3Functions resolveFmi3Functions(const SharedLibrary& library) {
   Fmi3Functions functions;
   std::string missing;
   forEachFunction(functions, [&](const char* name, auto& slot) {
-    void* symbol = library.findSymbol(name);
-    if (symbol == nullptr) {
-      missing += (missing.empty() ? "" : ", ") + std::string(name);
-      return;
-    }
-    // POSIX guarantees that a dlsym result for a function converts back to a function pointer.
-    slot = reinterpret_cast<std::remove_reference_t<decltype(slot)>>(symbol);
+    if (!resolveSymbol(library, name, slot)) missing += (missing.empty() ? "" : ", ") + std::string(name);
   });
   if (!missing.empty()) {
     throw Error(ErrorCode::Unsupported,

@@ -5,6 +5,7 @@
 // do not become visible to other FMUs loaded into the same process); Windows' LoadLibraryExW does
 // both by itself.
 #include <filesystem>
+#include <type_traits>
 #include <string>
 
 namespace flexarm::importer {
@@ -34,5 +35,15 @@ class SharedLibrary {
   std::filesystem::path path_;
   void* handle_ = nullptr;  // nullptr once moved from
 };
+
+// Fills `slot` with the library's function `name`; false (and `slot` untouched) when it has none.
+template <typename Slot>
+bool resolveSymbol(const SharedLibrary& library, const char* name, Slot& slot) {
+  void* symbol = library.findSymbol(name);
+  if (symbol == nullptr) return false;
+  // POSIX guarantees that a dlsym result for a function converts back to a function pointer.
+  slot = reinterpret_cast<std::remove_reference_t<Slot>>(symbol);
+  return true;
+}
 
 }  // namespace flexarm::importer
