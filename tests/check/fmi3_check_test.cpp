@@ -11,6 +11,7 @@
 #include <set>
 
 #include "check_test_support.hpp"
+#include "common/error.hpp"
 #include "tools/check/archive_rules.hpp"
 #include "tools/check/fmi3_binary_checks.hpp"
 #include "tools/importer/archive.hpp"
@@ -260,6 +261,22 @@ TEST(Fmi3Check, ADuplicateEntryWithOtherContentsIsAnError) {
   const CheckReport report = checkFmu(scratch.path() / "twice.fmu", withSchema());
   const Rules errors = errorRules(report);
   EXPECT_NE(std::find(errors.begin(), errors.end(), "archive-duplicate-entry"), errors.end()) << shown(report);
+}
+
+TEST(Fmi3Check, AnFmi3SchemaFolderWithoutTheSchemaIsAnErrorNamingTheOption) {
+  if (!fs::is_regular_file(reference3("Dahlquist"))) GTEST_SKIP() << "no Reference FMU Dahlquist";
+  ScratchFolder scratch;
+  CheckOptions o;
+  o.fmi3SchemaFolder = scratch.path();
+  try {
+    (void)checkFmu(reference3("Dahlquist"), o);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::InvalidArgument);
+    EXPECT_EQ(std::string(e.what()), "--fmi3-schema '" + scratch.path().string() +
+                                         "': the folder holds no fmi3ModelDescription.xsd (give the folder of the "
+                                         "FMI 3.0 XSD files)");
+  }
 }
 
 // ---- Rogue binaries: the runtime rules -----------------------------------------------------------
