@@ -5,6 +5,7 @@
 // standard's own fmi3Functions.h.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <functional>
 #include <regex>
@@ -13,7 +14,10 @@
 #include "check_test_support.hpp"
 #include "common/error.hpp"
 #include "tools/check/archive_rules.hpp"
+#include "modelDescription/fmi3_parser.hpp"
 #include "tools/check/fmi3_binary_checks.hpp"
+#include "tools/check/fmi3_model_exchange_drive.hpp"
+#include "tools/importer/platform.hpp"
 #include "tools/importer/archive.hpp"
 
 namespace flexarm::check {
@@ -113,6 +117,58 @@ TEST(Fmi3Check, AFixedParameterSetInStepModeIsOnlyAWarning) {
   const CheckReport report = checkFmu(reference3("Dahlquist"), withSchema());
   EXPECT_EQ(rulesOf(report, Severity::Warning), Rules{"forbidden-call"}) << shown(report);
   EXPECT_TRUE(hasStage(report, "7 of 8 refused with fmi3Error")) << shown(report);
+}
+
+TEST(Fmi3Check, TheModelExchangeDriveSeesTheEventsTheFmi2DriveSees) {
+  // The same models as the FMI 2.0 Reference FMUs, whose FMI 2.0 Model Exchange drive counts 11
+  // state events for BouncingBall and 9 time events for Stair (docs/checker.md).
+  for (const auto& [model, events] : std::vector<std::pair<std::string, std::string>>{
+           {"BouncingBall", "11 state events, 0 time events"}, {"Stair", "0 state events, 9 time events"}}) {
+    if (!fs::is_regular_file(reference3(model))) GTEST_SKIP() << "no Reference FMU " << model;
+    const CheckReport report = checkFmu(reference3(model), withSchema());
+    EXPECT_TRUE(hasStage(report, "runtime: Model Exchange drive")) << shown(report);
+    EXPECT_TRUE(hasStage(report, events)) << shown(report);
+  }
+}
+
+// Extracts a Reference FMU 3.0 and runs one drive of it in a child, keeping the last row.
+std::vector<double> lastRowOf(const std::string& model, bool modelExchange, const fs::path& folder) {
+  importer::extractArchive(reference3(model), folder);
+  Fmi3Target target;
+  target.description = md::parseFmi3ModelDescription(readBytes(folder / "modelDescription.xml"));
+  target.binary = folder / importer::hostFmi3BinaryEntryName(model);
+  target.plan = planExperiment(target.description.defaultExperiment, std::nullopt);
+  selectFmi3Columns(target);
+  std::vector<double> last;
+  const ChildOutcome run = runInChild(
+      [&](ChildChannel& c) {
+        if (modelExchange)
+          runFmi3ModelExchangeExperiment(target, c);
+        else
+          runFmi3Drive(target, nullptr, &target.outputs, c);
+      },
+      ChildLimits{}, [&](std::span<const double> row) { last.assign(row.begin(), row.end()); });
+  EXPECT_TRUE(run.finished && run.findings.empty()) << (run.findings.empty() ? "" : formatFinding(run.findings[0]));
+  return last;
+}
+
+TEST(Fmi3Check, BothDrivesOfDahlquistMeetTheirClosedForms) {
+  if (!fs::is_regular_file(reference3("Dahlquist"))) GTEST_SKIP() << "no Reference FMU Dahlquist";
+  ScratchFolder scratch;
+  fs::create_directories(scratch.path() / "cs");
+  fs::create_directories(scratch.path() / "me");
+  // Co-simulation: explicit Euler at its fixedInternalStepSize 0.1 over 10 s with k = 1, so
+  // x(10) = 0.9^100.
+  const std::vector<double> stepped = lastRowOf("Dahlquist", false, scratch.path() / "cs");
+  ASSERT_EQ(stepped.size(), 2u);
+  EXPECT_DOUBLE_EQ(stepped[0], 10.0);
+  EXPECT_NEAR(stepped[1], std::pow(0.9, 100), 1e-12 * std::pow(0.9, 100));
+  // Model Exchange: the checker's CVODE at relative tolerance 1e-6 (absolute 1e-6 on the nominal
+  // 1), so x(10) = exp(-10) within about 1e-6.
+  const std::vector<double> integrated = lastRowOf("Dahlquist", true, scratch.path() / "me");
+  ASSERT_EQ(integrated.size(), 2u);
+  EXPECT_DOUBLE_EQ(integrated[0], 10.0);
+  EXPECT_NEAR(integrated[1], std::exp(-10.0), 2e-6);
 }
 
 // ---- The project's FMI 3.0 FMUs: no error, no warning -------------------------------------------
@@ -291,6 +347,8 @@ class RogueFmu3 : public ::testing::Test {
     Entries entries = entriesOf(reference3("Dahlquist"));
     entries.at("binaries/x86_64-linux/Dahlquist.so") =
         readBytes(fs::path(FLEXARM_ROGUE3_DIR) / variant / "Dahlquist.so");
+    // The rogue binary is co-simulation only.
+    description(entries) = std::regex_replace(description(entries), std::regex(R"(<ModelExchange[^>]*/>)"), "");
     CheckOptions o = withSchema();
     o.strict = strict;
     return checkFmu(buildFmu(scratch_.path() / (variant + ".fmu"), entries), o);

@@ -29,6 +29,7 @@ add_library(flexarm_check STATIC
   fmi3_session.cpp
   fmi3_binary_checks.cpp
   fmi3_runtime.cpp
+  fmi3_model_exchange_drive.cpp
   fmi3_check.cpp
   check_fmu.cpp)
 target_include_directories(flexarm_check PUBLIC ${PROJECT_SOURCE_DIR})

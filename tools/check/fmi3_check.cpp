@@ -182,17 +182,16 @@ void checkFmi3Fmu(const std::filesystem::path& fmu, const std::string& xml,
                             " functions of fmi3Functions.h, version \"3.0\" (child process)");
     usable.push_back(id);
   }
-  const bool coSimulationUsable = description.coSimulation &&
-      std::find(usable.begin(), usable.end(), description.coSimulation->modelIdentifier) != usable.end();
-  if (description.modelExchange)
-    report.stages.push_back("runtime: Model Exchange not driven for FMI 3.0 (the checker drives its co-simulation "
-                            "interface only)");
+  const auto usableFor = [&](const auto& element) {
+    return element && std::find(usable.begin(), usable.end(), element->modelIdentifier) != usable.end();
+  };
+  const bool coSimulationUsable = usableFor(description.coSimulation);
+  const bool modelExchangeUsable = usableFor(description.modelExchange);
   if (description.scheduledExecution)
-    report.stages.push_back("runtime: Scheduled Execution not driven (the checker drives co-simulation only; the "
-                            "master refuses it too)");
-  if (coSimulationUsable && !context.outOfTime("the binary checks")) {
+    report.stages.push_back("runtime: Scheduled Execution not driven (the checker drives co-simulation and Model "
+                            "Exchange; the master refuses it too)");
+  if ((coSimulationUsable || modelExchangeUsable) && !context.outOfTime("the binary checks")) {
     Fmi3Target target;
-    target.binary = folder.path() / importer::hostFmi3BinaryEntryName(description.coSimulation->modelIdentifier);
     std::error_code none;
     if (fs::is_directory(folder.path() / "resources", none))
       target.resourcePath = (folder.path() / "resources").string() + "/";
@@ -206,7 +205,14 @@ void checkFmi3Fmu(const std::filesystem::path& fmu, const std::string& xml,
       return;
     }
     selectFmi3Columns(target);
-    runFmi3CoSimulationStages(context, target);
+    if (coSimulationUsable) {
+      target.binary = folder.path() / importer::hostFmi3BinaryEntryName(description.coSimulation->modelIdentifier);
+      runFmi3CoSimulationStages(context, target);
+    }
+    if (modelExchangeUsable && !context.outOfTime("the co-simulation runtime")) {
+      target.binary = folder.path() / importer::hostFmi3BinaryEntryName(description.modelExchange->modelIdentifier);
+      runFmi3ModelExchangeStage(context, target);
+    }
   }
   if (context.outOfBudgetIn)
     findings.push_back(infoFinding("check-budget", "", "",

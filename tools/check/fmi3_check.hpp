@@ -11,8 +11,8 @@
 //   binary       for each interface's binary: it loads, exports the 75 functions of
 //                fmi3Functions.h, fmi3GetVersion() is "3.0" (fmi3_binary_checks.hpp)
 //   runtime      co-simulation: fmi3_runtime.hpp (two drives, read independence, state round
-//                trip, forbidden calls). Model Exchange and Scheduled Execution are checked up to
-//                the binary; their runtime is not driven (a stage line says so).
+//                trip, forbidden calls); Model Exchange: fmi3_model_exchange_drive.hpp; Scheduled
+//                Execution is checked up to its binary (a stage line says so).
 #include <chrono>
 #include <string>
 #include <vector>

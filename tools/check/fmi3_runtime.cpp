@@ -4,6 +4,8 @@
 #include <cmath>
 
 #include "common/number_text.hpp"
+#include "tools/check/fmi3_model_exchange_drive.hpp"
+#include "tools/check/model_exchange_drive.hpp"
 #include "tools/check/row_difference.hpp"
 #include "tools/importer/shared_library.hpp"
 
@@ -378,6 +380,19 @@ void runFmi3CoSimulationStages(StageContext& context, const Fmi3Target& target) 
                      " of " + std::to_string(run) + " refused with fmi3Error";
   if (!notRun.empty()) line += "; " + std::to_string(notRun.size()) + " not run: " + budgetLine(context);
   report.stages.push_back(line);
+}
+
+void runFmi3ModelExchangeStage(StageContext& context, const Fmi3Target& target) {
+  const ChildOutcome run = runStage(context, "call-status", "3.2", "the Model Exchange drive",
+                                    [&](ChildChannel& c) { runFmi3ModelExchangeExperiment(target, c); }, {}, "3.0");
+  std::string notes;
+  for (const std::string& note : run.notes) notes += ", " + note;
+  context.report.stages.push_back(
+      "runtime: Model Exchange drive (fmi3InstantiateModelExchange, integrated by the checker's CVODE: BDF, relative "
+      "tolerance " + formatTime(modelExchangeTolerance(target.plan)) + ", the outputs read at every communication "
+      "point): " + std::to_string(run.rows) + " rows of " + std::to_string(fmi3RowWidth(target.outputs) - 1) +
+      " output values" + notes + (run.outOfBudget() ? ", " + fmi3_runtime::budgetLine(context) : std::string()) +
+      " (child process)");
 }
 
 }  // namespace flexarm::check

@@ -27,6 +27,9 @@ inline constexpr const char* kWrongInstantiationToken = "{flexarm-check-wrong-in
 
 void runFmi3CoSimulationStages(StageContext& context, const Fmi3Target& target);
 
+// The Model Exchange drive (fmi3_model_exchange_drive.hpp) in a child, and its stage line.
+void runFmi3ModelExchangeStage(StageContext& context, const Fmi3Target& target);
+
 // The forbidden-call probes that apply to this description (their names, for the docs and tests).
 std::vector<std::string> fmi3ProbeNames(const md::Fmi3ModelDescription& description);
 

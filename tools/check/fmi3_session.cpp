@@ -152,6 +152,21 @@ bool Fmi3Session::instantiate(const std::string& token, bool loggingOn) {
   return true;
 }
 
+bool Fmi3Session::instantiateModelExchange(fmi3InstantiateModelExchangeTYPE* instantiateMe, const std::string& token) {
+  channel_.progress("fmi3InstantiateModelExchange");
+  instance_ = instantiateMe(kFmi3CheckInstanceName, token.c_str(),
+                          target_.resourcePath.empty() ? nullptr : target_.resourcePath.c_str(), fmi3False, fmi3True, &log_,
+                          &fmi3_session::logMessage);
+  if (instance_ == nullptr) {
+    channel_.finding(inFmi3(errorFinding(
+        "instantiate", "2.3.1", "fmi3InstantiateModelExchange",
+        "returned NULL for the description's instantiationToken" +
+            (log_.last.empty() ? std::string() : "; the FMU's last message: " + log_.last))));
+    return false;
+  }
+  return true;
+}
+
 bool Fmi3Session::initialise(std::optional<double> stopTime) {
   const ExperimentPlan& p = target_.plan;
   channel_.progress("fmi3EnterInitializationMode");

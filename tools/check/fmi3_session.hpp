@@ -76,6 +76,8 @@ class Fmi3Session {
 
   // False (after an error finding "instantiate") when the FMU returns NULL.
   bool instantiate(const std::string& token, bool loggingOn = true);
+  // The same through fmi3InstantiateModelExchange (section 3.2), for the Model Exchange drive.
+  bool instantiateModelExchange(fmi3InstantiateModelExchangeTYPE* instantiateMe, const std::string& token);
   bool initialise(std::optional<double> stopTime = std::nullopt);  // enter, inputs, exit
   bool setInputs();
   bool readRow(double t, const std::vector<Fmi3Column>& columns, std::vector<double>& row);
