@@ -10,6 +10,9 @@
 #include <cmath>
 #include <cstdint>
 #include <optional>
+#include <string>
+
+#include "common/error.hpp"
 
 namespace flexarm::model {
 
@@ -38,10 +41,19 @@ class SampleClock {
     return j;
   }
   static constexpr std::int64_t kMaxIndex = std::int64_t{1} << 52;
-  void commit(std::int64_t index) { next_ = std::max(next_, index + 1); }
+  // Saturates at kMaxIndex + 1, the most due() can ask for (an index from a forged state must not
+  // overflow: a soak's API fuzzing found next_ = 2^63 - 1 + 1).
+  void commit(std::int64_t index) { next_ = std::max(next_, std::min(index, kMaxIndex) + 1); }
 
   std::int64_t nextIndex() const { return next_; }
-  void restore(std::int64_t nextIndex) { next_ = nextIndex; }
+  // Throws flexarm::Error(InvalidArgument) for an index outside [0, kMaxIndex + 1], which no run
+  // reaches (a restored FMU state is refused then, and the instance keeps its own).
+  void restore(std::int64_t nextIndex) {
+    if (nextIndex < 0 || nextIndex > kMaxIndex + 1)
+      throw Error(ErrorCode::InvalidArgument, "sample clock: the next sampling index " + std::to_string(nextIndex) +
+                                                  " is outside [0, 2^52 + 1]");
+    next_ = nextIndex;
+  }
 
   static bool reached(double t, double instant) { return t >= instant - slack(instant); }
   static double slack(double time) { return 1e-9 * std::max(1.0, std::abs(time)); }

@@ -4,9 +4,12 @@
 // sampled FMUs: the clock walked instant by instant).
 #include "model/sample_clock.hpp"
 
+#include "common/error.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 namespace flexarm::model {
@@ -40,6 +43,19 @@ TEST(SampleClock, AStepToAnAstronomicalTimeSaturatesInsteadOfHangingOrOverflowin
   EXPECT_EQ(clock.due(std::numeric_limits<double>::infinity()), SampleClock::kMaxIndex);
   EXPECT_FALSE(clock.due(std::numeric_limits<double>::quiet_NaN()));
   clock.commit(SampleClock::kMaxIndex);
+  EXPECT_EQ(clock.nextIndex(), SampleClock::kMaxIndex + 1);
+}
+
+TEST(SampleClock, AnIndexFromAForgedStateIsRefusedAndCommitNeverOverflows) {
+  // The soak's API fuzzing restored a state whose next index was 2^63 - 1, and commit added one.
+  SampleClock clock(0.0, 1e-3);
+  const std::int64_t largest = std::numeric_limits<std::int64_t>::max();
+  EXPECT_THROW(clock.restore(largest), Error);
+  EXPECT_THROW(clock.restore(-1), Error);
+  EXPECT_EQ(clock.nextIndex(), 0);  // unchanged by the refused restores
+  clock.restore(SampleClock::kMaxIndex + 1);
+  EXPECT_EQ(clock.nextIndex(), SampleClock::kMaxIndex + 1);
+  clock.commit(largest);
   EXPECT_EQ(clock.nextIndex(), SampleClock::kMaxIndex + 1);
 }
 
