@@ -9,19 +9,21 @@
 namespace flexarm::model::two_link {
 namespace {
 
-// The aluminium-strip arm (docs/two_link.md quotes these figures for it).
-// On eq 42's point-mass modes: with the rigid-body tip (the default) the coupled strip arm stiffened
-// ten times leaves the finite numbers in this manoeuvre under either solver, an open defect
-// (docs/two_link.md "Formulations"); x1 and x100 run.
+// The aluminium-strip arm (docs/two_link.md quotes these figures for it), with the rigid-body tip.
+// The joints' PD is sampled and held over the 2 ms step; with the manoeuvre's derivative gains
+// (3 and 0.4 N m s/rad) that sampled velocity feedback is unstable on the coupled arm's fast modes
+// at most stiffness factors (CVODE then runs out of steps as the oscillation grows; at half the
+// gains still at some), so the loop here has no derivative gain, which runs at every factor: the
+// comparison is of the formulations, not of the tracking loop.
 double gapFor(double stiffnessFactor, double duration) {
   TwoLinkParameters p = aluminiumStripArm();
-  p.tipLoad = TipLoad::PointMass;
   p.link1.youngsModulus *= stiffnessFactor;
   p.link2.youngsModulus *= stiffnessFactor;
   ManoeuvreOptions options;
   options.trajectory.duration = duration;
   options.endTime = duration + 0.5;
   options.step = 2e-3;
+  options.derivativeGain.setZero();  // a stable sampled loop at every factor (see above)
   p.formulation = Formulation::Coupled;
   const ManoeuvreTrace coupled = runManoeuvre(p, options);
   p.formulation = Formulation::Decoupled;
