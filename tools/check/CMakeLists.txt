@@ -24,6 +24,7 @@ add_library(flexarm_check STATIC
   read_independence.cpp
   state_round_trip.cpp
   call_sequence_probes.cpp
+  model_exchange_integration.cpp
   model_exchange_drive.cpp
   runtime_stages.cpp
   fmi3_session.cpp
