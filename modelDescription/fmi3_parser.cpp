@@ -123,9 +123,14 @@ Fmi3Variable readVariable(const xmlNode* node, Fmi3Type type) {
   v.valueReference = a.requiredUnsigned("valueReference");
   v.description = a.text("description");
   v.causality = causalityOf(node, a);
-  // Section 2.4.7.4: the default variability is continuous for Float32 and Float64 and discrete
-  // for every other type.
-  v.variability = a.enumeration("variability", isFloat(type) ? Variability::Continuous : Variability::Discrete);
+  // Section 2.4.7.4: the default variability is fixed for the parameters ("The default for
+  // variables of causality parameter, structural parameter or calculated parameter is fixed"),
+  // otherwise continuous for Float32 and Float64 and discrete for every other type.
+  const bool parameter = v.causality == Fmi3Causality::Parameter || v.causality == Fmi3Causality::CalculatedParameter ||
+                         v.causality == Fmi3Causality::StructuralParameter;
+  v.variability = a.enumeration("variability", parameter        ? Variability::Fixed
+                                               : isFloat(type) ? Variability::Continuous
+                                                               : Variability::Discrete);
   v.initial = a.enumeration("initial", Initial::Unset);
   v.declaredType = a.text("declaredType");
   v.quantity = a.text("quantity");

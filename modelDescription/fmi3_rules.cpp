@@ -54,14 +54,8 @@ bool hasNumericRange(Fmi3Type type) {
   return type != Fmi3Type::Boolean && type != Fmi3Type::String && type != Fmi3Type::Binary && type != Fmi3Type::Clock;
 }
 
-// 2.4.7.4, variability: "The default for variables of causality parameter, structural parameter
-// or calculated parameter is fixed". The parser fills an absent attribute with the type's default
-// (continuous for floats, discrete otherwise), so for a parameter that value is read as absent.
-Variability variabilityOf(const Fmi3Variable& v) {
-  const Variability parserDefault = isFloatType(v.type) ? Variability::Continuous : Variability::Discrete;
-  if (isParameterCausality(v.causality) && v.variability == parserDefault) return Variability::Fixed;
-  return v.variability;
-}
+// The variability as parsed: the parser applies 2.4.7.4's defaults (fixed for the parameters).
+Variability variabilityOf(const Fmi3Variable& v) { return v.variability; }
 
 // The table of 2.4.7.4: the legal causality x variability pairs.
 bool isLegalPair(Fmi3Causality c, Variability v) {

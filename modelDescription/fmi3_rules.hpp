@@ -52,11 +52,9 @@
 //     resolution, priority, supportsFraction and canBeDeactivated, Alias displayUnit, Terminals
 //     and Annotations; so ClockedState's "must have previous" and intervalDecimal's "required for
 //     constant, fixed and tunable Clocks" are not checked;
-//   - whether an attribute was absent or given with its default: the parser fills an absent
-//     variability with the type's default (continuous for floats, discrete otherwise), where
-//     2.4.7.4 makes fixed the default of parameters, so a parameter, calculated or structural
-//     parameter with that variability is read as fixed (an explicit variability="continuous" on a
-//     parameter goes unreported); reinit, intermediateUpdate "false" and absent look the same.
+//   - whether an attribute was absent or given with its default (the parser applies 2.4.7.4's
+//     defaults, fixed for the parameters): reinit, intermediateUpdate "false" and absent look
+//     the same.
 #include <vector>
 
 #include "modelDescription/fmi3_model_description.hpp"

@@ -25,6 +25,7 @@ const char* kDescription = R"xml(<?xml version="1.0" encoding="UTF-8"?>
     <String name="label" valueReference="4" causality="input"><Start value=" two words "/></String>
     <Float64 name="der(x)" valueReference="5" derivative="6"/>
     <Float64 name="x" valueReference="6" causality="output"><Alias name="xAlias"/></Float64>
+    <Float64 name="k" valueReference="7" causality="parameter" start="1"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="3" dependencies="2 4" dependenciesKind="constant independent"/>
@@ -40,7 +41,7 @@ TEST(Fmi3Parser, readsArraysStructuralParametersAndTheirTypesAsWritten) {
   EXPECT_TRUE(d.coSimulation->hasEventMode);
   EXPECT_EQ(*d.coSimulation->fixedInternalStepSize, 1e-3);
   EXPECT_FALSE(d.modelExchange);
-  ASSERT_EQ(d.modelVariables.size(), 7u);
+  ASSERT_EQ(d.modelVariables.size(), 8u);
   const Fmi3Variable& a = d.modelVariables[2];
   EXPECT_EQ(a.type, Fmi3Type::Float64);
   ASSERT_EQ(a.dimensions.size(), 2u);
@@ -51,6 +52,8 @@ TEST(Fmi3Parser, readsArraysStructuralParametersAndTheirTypesAsWritten) {
   // Section 2.4.7.4: variability defaults to discrete for every type but Float32 and Float64.
   EXPECT_EQ(d.modelVariables[3].variability, Variability::Discrete);
   EXPECT_EQ(d.modelVariables[6].variability, Variability::Continuous);
+  // ... and to fixed for a parameter, whatever its type.
+  EXPECT_EQ(d.modelVariables[7].variability, Variability::Fixed);
   EXPECT_EQ(d.modelVariables[4].start, std::vector<std::string>{" two words "});  // xs:string keeps its spaces
   EXPECT_EQ(*d.modelVariables[5].derivative, 6u);
   EXPECT_EQ(d.modelVariables[6].aliases, std::vector<std::string>{"xAlias"});

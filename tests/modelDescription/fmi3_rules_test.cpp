@@ -292,6 +292,13 @@ TEST(Fmi3Rules, RejectEachCombinationTheTableForbids) {
   EXPECT_TRUE(reports(findingsOfXml(R"(causality="output" initial="exact")",
                                     R"(causality="output" variability="tunable" initial="exact")"),
                       "causality-variability", Severity::Error, "2.4.7.4"));
+  // (b) also for a parameter that states variability="continuous" (an absent one is fixed).
+  EXPECT_TRUE(reports(findingsOfXml(R"(causality="parameter" variability="fixed" start="1")",
+                                    R"(causality="parameter" variability="continuous" start="1")"),
+                      "causality-variability", Severity::Error, "2.4.7.4"));
+  EXPECT_FALSE(reports(findingsOfXml(R"(causality="parameter" variability="fixed" start="1")",
+                                     R"(causality="parameter" start="1")"),
+                       "causality-variability", Severity::Error, "2.4.7.4"));
   // A structural parameter is fixed or tunable; a constant one is (a).
   EXPECT_TRUE(reports(findingsOfXml(R"(causality="structuralParameter" variability="fixed")",
                                     R"(causality="structuralParameter" variability="constant")"),
