@@ -61,26 +61,14 @@ bool runWindow(Fmi3Session& session, const Fmi3Target& target, long first, long 
   return true;
 }
 
-// The largest relative difference of `repeat` against `first`, the same scale as the FMI 2.0 rule
-// (row_difference.hpp); 0 when identical bit for bit; infinite for a different number of rows.
-double repeatDifference(const KeptRuns& first, const KeptRuns& repeat) {
+// The largest relative difference of `repeat` against `first` (row_difference.hpp's measure, as
+// the FMI 2.0 round trip uses); 0 when identical bit for bit; infinite for another number of rows.
+double repeatDifference(const KeptRuns& first, const KeptRuns& repeat, const std::vector<VariableRef>& columns) {
   if (first.size() != repeat.size()) return INFINITY;
-  double largest = 0.0;
-  std::vector<double> scale(first.empty() ? 0 : first[0].size(), 0.0);
-  for (const auto& row : first)
-    for (std::size_t i = 0; i < row.size() && i < scale.size(); ++i) scale[i] = std::max(scale[i], std::abs(row[i]));
-  for (std::size_t r = 0; r < first.size(); ++r) {
-    if (first[r].size() != repeat[r].size()) return INFINITY;
-    for (std::size_t i = 0; i < first[r].size(); ++i) {
-      const double a = first[r][i], b = repeat[r][i];
-      if (sameBits(a, b)) continue;
-      if (std::isnan(a) != std::isnan(b)) return INFINITY;
-      const double s = std::max({scale[i], std::abs(b), 1e-300});
-      largest = std::max(largest, std::abs(a - b) / s);
-      if (largest == 0.0) largest = 1e-300;  // different bits, equal values (+0 and -0 never get here)
-    }
-  }
-  return largest;
+  RelativeDifference d(columns);
+  for (const auto& row : first) d.observeFirst(row);
+  for (std::size_t r = 0; r < first.size(); ++r) d.compare(first[r], repeat[r]);
+  return d.identical() ? 0.0 : std::max(d.largest(), 1e-300);  // different bits, equal values: not 0
 }
 
 void judgeRepeat(ChildChannel& channel, const std::string& what, double difference) {
@@ -109,12 +97,13 @@ void checkStateRoundTrip(const Fmi3Target& target, long middle, long last, Child
   fmi3FMUState state = nullptr;
   channel.progress("fmi3GetFMUState");
   if (!session.check(f.getFMUState(session.instance(), &state), "fmi3GetFMUState")) return;
+  const std::vector<VariableRef> columns = fmi3ColumnNames(target.outputs);
   KeptRuns first, again;
   if (!runWindow(session, target, middle, last, &first, {})) return;
   channel.progress("fmi3SetFMUState");
   if (!session.check(f.setFMUState(session.instance(), state), "fmi3SetFMUState")) return;
   if (!runWindow(session, target, middle, last, &again, {})) return;
-  judgeRepeat(channel, "fmi3SetFMUState, run again from the saved point", repeatDifference(first, again));
+  judgeRepeat(channel, "fmi3SetFMUState, run again from the saved point", repeatDifference(first, again, columns));
   if (target.description.coSimulation->canSerializeFMUState) {
     size_t size = 0;
     channel.progress("fmi3SerializedFMUStateSize");
@@ -134,7 +123,7 @@ void checkStateRoundTrip(const Fmi3Target& target, long middle, long last, Child
     channel.progress("fmi3SetFMUState");
     if (session.check(f.setFMUState(session.instance(), restored), "fmi3SetFMUState (deserialised)") &&
         runWindow(session, target, middle, last, &serialised, {}))
-      judgeRepeat(channel, "fmi3DeserializeFMUState, run again from the saved point", repeatDifference(first, serialised));
+      judgeRepeat(channel, "fmi3DeserializeFMUState, run again from the saved point", repeatDifference(first, serialised, columns));
     f.freeFMUState(session.instance(), &restored);
   }
   channel.progress("fmi3FreeFMUState");

@@ -2,7 +2,7 @@
 
 #include <charconv>
 #include <cstdlib>
-#include <memory>
+#include <algorithm>
 
 #include "tools/check/finding.hpp"
 #include "tools/importer/shared_library.hpp"
@@ -42,20 +42,43 @@ double startNumber(const std::string& text) {
   return std::strtod(text.c_str(), nullptr);
 }
 
+// The lexical start values as T, one per element, into `storage` (8 bytes per element: room for
+// every type, and aligned for each).
 template <typename T>
-std::vector<T> converted(const std::vector<std::string>& start) {
-  std::vector<T> values;
-  values.reserve(start.size());
-  for (const std::string& s : start) {
+void convertInto(const std::vector<std::string>& start, std::vector<std::uint64_t>& storage) {
+  storage.assign(start.size(), 0);
+  T* values = reinterpret_cast<T*>(storage.data());
+  for (std::size_t i = 0; i < start.size(); ++i) {
+    const std::string& s = start[i];
     if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) {
       T v{};
       const auto [end, error] = std::from_chars(s.data(), s.data() + s.size(), v);
-      values.push_back(error == std::errc() ? v : static_cast<T>(startNumber(s)));
+      values[i] = error == std::errc() ? v : static_cast<T>(startNumber(s));
+    } else if constexpr (std::is_same_v<T, bool>) {
+      values[i] = startNumber(s) != 0.0;
     } else {
-      values.push_back(static_cast<T>(startNumber(s)));
+      values[i] = static_cast<T>(startNumber(s));
     }
   }
-  return values;
+}
+
+std::vector<std::uint64_t>& typedStart(const Fmi3Column& c, std::vector<std::uint64_t>& storage) {
+  switch (c.type) {
+    case Fmi3Type::Float64: convertInto<fmi3Float64>(c.start, storage); break;
+    case Fmi3Type::Float32: convertInto<fmi3Float32>(c.start, storage); break;
+    case Fmi3Type::Int8: convertInto<fmi3Int8>(c.start, storage); break;
+    case Fmi3Type::UInt8: convertInto<fmi3UInt8>(c.start, storage); break;
+    case Fmi3Type::Int16: convertInto<fmi3Int16>(c.start, storage); break;
+    case Fmi3Type::UInt16: convertInto<fmi3UInt16>(c.start, storage); break;
+    case Fmi3Type::Int32: convertInto<fmi3Int32>(c.start, storage); break;
+    case Fmi3Type::UInt32: convertInto<fmi3UInt32>(c.start, storage); break;
+    case Fmi3Type::Int64:
+    case Fmi3Type::Enumeration: convertInto<fmi3Int64>(c.start, storage); break;
+    case Fmi3Type::UInt64: convertInto<fmi3UInt64>(c.start, storage); break;
+    case Fmi3Type::Boolean: convertInto<fmi3Boolean>(c.start, storage); break;
+    default: storage.clear();
+  }
+  return storage;
 }
 
 }  // namespace fmi3_session
@@ -123,7 +146,17 @@ std::size_t fmi3RowWidth(const std::vector<Fmi3Column>& columns) {
 }
 
 Fmi3Session::Fmi3Session(const importer::Fmi3Functions& functions, const Fmi3Target& target, ChildChannel& channel)
-    : f_(functions), target_(target), channel_(channel) {}
+    : f_(functions), target_(target), channel_(channel) {
+  for (const Fmi3Column& c : target.inputs) {
+    TypedInput input{&c, {}};
+    fmi3_session::typedStart(c, input.storage);
+    inputs_.push_back(std::move(input));
+  }
+  std::size_t widest = 1;
+  for (const auto* columns : {&target.outputs, &target.readable})
+    for (const Fmi3Column& c : *columns) widest = std::max(widest, c.elements);
+  readBuffer_.resize(widest);
+}
 
 Fmi3Session::~Fmi3Session() { freeInstance(); }
 
@@ -181,28 +214,25 @@ bool Fmi3Session::initialise(std::optional<double> stopTime) {
 }
 
 bool Fmi3Session::setInputs() {
-  for (const Fmi3Column& c : target_.inputs) {
+  for (const TypedInput& input : inputs_) {
+    const Fmi3Column& c = *input.column;
     const fmi3ValueReference vr = c.valueReference;
+    const std::size_t n = c.elements;
+    const void* v = input.storage.data();
     fmi3Status s = fmi3OK;
     switch (c.type) {
-      case Fmi3Type::Float64: { auto v = fmi3_session::converted<fmi3Float64>(c.start); s = f_.setFloat64(instance_, &vr, 1, v.data(), v.size()); break; }
-      case Fmi3Type::Float32: { auto v = fmi3_session::converted<fmi3Float32>(c.start); s = f_.setFloat32(instance_, &vr, 1, v.data(), v.size()); break; }
-      case Fmi3Type::Int8: { auto v = fmi3_session::converted<fmi3Int8>(c.start); s = f_.setInt8(instance_, &vr, 1, v.data(), v.size()); break; }
-      case Fmi3Type::UInt8: { auto v = fmi3_session::converted<fmi3UInt8>(c.start); s = f_.setUInt8(instance_, &vr, 1, v.data(), v.size()); break; }
-      case Fmi3Type::Int16: { auto v = fmi3_session::converted<fmi3Int16>(c.start); s = f_.setInt16(instance_, &vr, 1, v.data(), v.size()); break; }
-      case Fmi3Type::UInt16: { auto v = fmi3_session::converted<fmi3UInt16>(c.start); s = f_.setUInt16(instance_, &vr, 1, v.data(), v.size()); break; }
-      case Fmi3Type::Int32: { auto v = fmi3_session::converted<fmi3Int32>(c.start); s = f_.setInt32(instance_, &vr, 1, v.data(), v.size()); break; }
-      case Fmi3Type::UInt32: { auto v = fmi3_session::converted<fmi3UInt32>(c.start); s = f_.setUInt32(instance_, &vr, 1, v.data(), v.size()); break; }
+      case Fmi3Type::Float64: s = f_.setFloat64(instance_, &vr, 1, static_cast<const fmi3Float64*>(v), n); break;
+      case Fmi3Type::Float32: s = f_.setFloat32(instance_, &vr, 1, static_cast<const fmi3Float32*>(v), n); break;
+      case Fmi3Type::Int8: s = f_.setInt8(instance_, &vr, 1, static_cast<const fmi3Int8*>(v), n); break;
+      case Fmi3Type::UInt8: s = f_.setUInt8(instance_, &vr, 1, static_cast<const fmi3UInt8*>(v), n); break;
+      case Fmi3Type::Int16: s = f_.setInt16(instance_, &vr, 1, static_cast<const fmi3Int16*>(v), n); break;
+      case Fmi3Type::UInt16: s = f_.setUInt16(instance_, &vr, 1, static_cast<const fmi3UInt16*>(v), n); break;
+      case Fmi3Type::Int32: s = f_.setInt32(instance_, &vr, 1, static_cast<const fmi3Int32*>(v), n); break;
+      case Fmi3Type::UInt32: s = f_.setUInt32(instance_, &vr, 1, static_cast<const fmi3UInt32*>(v), n); break;
       case Fmi3Type::Int64:
-      case Fmi3Type::Enumeration: { auto v = fmi3_session::converted<fmi3Int64>(c.start); s = f_.setInt64(instance_, &vr, 1, v.data(), v.size()); break; }
-      case Fmi3Type::UInt64: { auto v = fmi3_session::converted<fmi3UInt64>(c.start); s = f_.setUInt64(instance_, &vr, 1, v.data(), v.size()); break; }
-      case Fmi3Type::Boolean: {
-        // fmi3Boolean is bool, and a std::vector<bool> has no array to hand over.
-        const std::unique_ptr<fmi3Boolean[]> v(new fmi3Boolean[c.start.size()]());
-        for (std::size_t i = 0; i < c.start.size(); ++i) v[i] = fmi3_session::startNumber(c.start[i]) != 0.0;
-        s = f_.setBoolean(instance_, &vr, 1, v.get(), c.start.size());
-        break;
-      }
+      case Fmi3Type::Enumeration: s = f_.setInt64(instance_, &vr, 1, static_cast<const fmi3Int64*>(v), n); break;
+      case Fmi3Type::UInt64: s = f_.setUInt64(instance_, &vr, 1, static_cast<const fmi3UInt64*>(v), n); break;
+      case Fmi3Type::Boolean: s = f_.setBoolean(instance_, &vr, 1, static_cast<const fmi3Boolean*>(v), n); break;
       default: continue;
     }
     if (!check(s, "fmi3Set" + std::string(md::toString(c.type)) + " '" + c.name + "'")) return false;
@@ -212,10 +242,12 @@ bool Fmi3Session::setInputs() {
 
 namespace fmi3_session {
 
+// Reads n values of type T into `buffer` (8 bytes per element) and appends them to the row.
 template <typename T, typename Getter>
-fmi3Status readInto(Getter get, fmi3Instance instance, fmi3ValueReference vr, std::size_t n, std::vector<double>& row) {
-  const std::unique_ptr<T[]> values(new T[n]());  // not std::vector: T may be bool
-  const fmi3Status s = get(instance, &vr, 1, values.get(), n);
+fmi3Status readInto(Getter get, fmi3Instance instance, fmi3ValueReference vr, std::size_t n, std::uint64_t* buffer,
+                    std::vector<double>& row) {
+  T* values = reinterpret_cast<T*>(buffer);
+  const fmi3Status s = get(instance, &vr, 1, values, n);
   for (std::size_t i = 0; i < n; ++i) row.push_back(static_cast<double>(values[i]));
   return s;
 }
@@ -228,20 +260,21 @@ bool Fmi3Session::readRow(double t, const std::vector<Fmi3Column>& columns, std:
   for (const Fmi3Column& c : columns) {
     const fmi3ValueReference vr = c.valueReference;
     const std::size_t n = c.elements;
+    if (readBuffer_.size() < n) readBuffer_.resize(n);  // a list other than the target's
     fmi3Status s = fmi3OK;
     switch (c.type) {
-      case Fmi3Type::Float64: s = fmi3_session::readInto<fmi3Float64>(f_.getFloat64, instance_, vr, n, row); break;
-      case Fmi3Type::Float32: s = fmi3_session::readInto<fmi3Float32>(f_.getFloat32, instance_, vr, n, row); break;
-      case Fmi3Type::Int8: s = fmi3_session::readInto<fmi3Int8>(f_.getInt8, instance_, vr, n, row); break;
-      case Fmi3Type::UInt8: s = fmi3_session::readInto<fmi3UInt8>(f_.getUInt8, instance_, vr, n, row); break;
-      case Fmi3Type::Int16: s = fmi3_session::readInto<fmi3Int16>(f_.getInt16, instance_, vr, n, row); break;
-      case Fmi3Type::UInt16: s = fmi3_session::readInto<fmi3UInt16>(f_.getUInt16, instance_, vr, n, row); break;
-      case Fmi3Type::Int32: s = fmi3_session::readInto<fmi3Int32>(f_.getInt32, instance_, vr, n, row); break;
-      case Fmi3Type::UInt32: s = fmi3_session::readInto<fmi3UInt32>(f_.getUInt32, instance_, vr, n, row); break;
+      case Fmi3Type::Float64: s = fmi3_session::readInto<fmi3Float64>(f_.getFloat64, instance_, vr, n, readBuffer_.data(), row); break;
+      case Fmi3Type::Float32: s = fmi3_session::readInto<fmi3Float32>(f_.getFloat32, instance_, vr, n, readBuffer_.data(), row); break;
+      case Fmi3Type::Int8: s = fmi3_session::readInto<fmi3Int8>(f_.getInt8, instance_, vr, n, readBuffer_.data(), row); break;
+      case Fmi3Type::UInt8: s = fmi3_session::readInto<fmi3UInt8>(f_.getUInt8, instance_, vr, n, readBuffer_.data(), row); break;
+      case Fmi3Type::Int16: s = fmi3_session::readInto<fmi3Int16>(f_.getInt16, instance_, vr, n, readBuffer_.data(), row); break;
+      case Fmi3Type::UInt16: s = fmi3_session::readInto<fmi3UInt16>(f_.getUInt16, instance_, vr, n, readBuffer_.data(), row); break;
+      case Fmi3Type::Int32: s = fmi3_session::readInto<fmi3Int32>(f_.getInt32, instance_, vr, n, readBuffer_.data(), row); break;
+      case Fmi3Type::UInt32: s = fmi3_session::readInto<fmi3UInt32>(f_.getUInt32, instance_, vr, n, readBuffer_.data(), row); break;
       case Fmi3Type::Int64:
-      case Fmi3Type::Enumeration: s = fmi3_session::readInto<fmi3Int64>(f_.getInt64, instance_, vr, n, row); break;
-      case Fmi3Type::UInt64: s = fmi3_session::readInto<fmi3UInt64>(f_.getUInt64, instance_, vr, n, row); break;
-      case Fmi3Type::Boolean: s = fmi3_session::readInto<fmi3Boolean>(f_.getBoolean, instance_, vr, n, row); break;
+      case Fmi3Type::Enumeration: s = fmi3_session::readInto<fmi3Int64>(f_.getInt64, instance_, vr, n, readBuffer_.data(), row); break;
+      case Fmi3Type::UInt64: s = fmi3_session::readInto<fmi3UInt64>(f_.getUInt64, instance_, vr, n, readBuffer_.data(), row); break;
+      case Fmi3Type::Boolean: s = fmi3_session::readInto<fmi3Boolean>(f_.getBoolean, instance_, vr, n, readBuffer_.data(), row); break;
       default: row.insert(row.end(), n, 0.0); continue;
     }
     if (s != fmi3OK && s != fmi3Warning)

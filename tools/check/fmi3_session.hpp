@@ -96,9 +96,16 @@ class Fmi3Session {
   RunEnd end() const { return end_; }
 
  private:
+  // An input's start values in its own type, converted once (setInputs runs before every step).
+  struct TypedInput {
+    const Fmi3Column* column;
+    std::vector<std::uint64_t> storage;  // the values' bytes, 8 per element at most
+  };
   const importer::Fmi3Functions& f_;
   const Fmi3Target& target_;
   ChildChannel& channel_;
+  std::vector<TypedInput> inputs_;
+  std::vector<std::uint64_t> readBuffer_;  // room for the widest recorded variable, reused every row
   Fmi3Log log_;
   fmi3Instance instance_ = nullptr;
   bool fatal_ = false;
