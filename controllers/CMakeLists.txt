@@ -7,7 +7,7 @@ if(FLEXARM_PREBUILT_CORE_DIR)  # linked from an ordinary build (cmake/flexarm_pr
   return()
 endif()
 add_library(flexarm_two_link_control STATIC two_link_subsystem.cpp two_link_lqr.cpp two_link_computed_torque.cpp
-  two_link_seed_loop.cpp two_link_seed_comparison.cpp two_link_seed_figures.cpp)
+  two_link_seed_loop.cpp two_link_seed_comparison.cpp two_link_seed_figures.cpp two_link_joint_servo.cpp)
 target_include_directories(flexarm_two_link_control PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(flexarm_two_link_control PUBLIC flexarm_control flexarm_two_link PRIVATE flexarm_warnings)
 add_library(flexarm_control STATIC

@@ -1,5 +1,6 @@
 #include "controllers/two_link_computed_torque.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <sstream>
@@ -74,17 +75,21 @@ Eigen::Vector2d TwoLinkComputedTorqueDesign::torque(const model::two_link::TwoLi
   return model::two_link::rigidTorque(p, desiredAngle(t), desiredVelocity(t), desiredAcceleration(t));  // eq 60
 }
 
-double residualTipAmplitude(const model::two_link::TwoLinkArm& arm, int link, const std::array<JointMove, 2>& moves) {
-  // The jumps of the base's angular acceleration (link 1 turns with joint 1, link 2 with both) and, for
-  // link 2, of the elbow's acceleration across it, l1 theta1'' (at theta2 = 0, the subsystems' design
-  // pose; the decoupled formulation of model/two_link/arm.cpp has l1 theta1'' cos theta2 and a centripetal
-  // term, which vanishes at rest).
-  // For link 1, joint 2 turns the body beyond its tip (link 2 and the payload) relative to link 1:
-  // theta2'' drives link 1's modes by rho_i theta2'' (link_modes.hpp; in the seed's move joint 2 turns
-  // back what joint 1 turns, so that body's rotation, which sigma_i assumes, largely cancels).
-  struct Jump {
-    double time, rotation, translation, tipRotation;
-  };
+namespace {
+
+struct Jump {
+  double time, rotation, translation, tipRotation;
+};
+
+// The jumps of the base's angular acceleration (link 1 turns with joint 1, link 2 with both) and, for
+// link 2, of the elbow's acceleration across it, l1 theta1'' (at theta2 = 0, the subsystems' design
+// pose; the decoupled formulation of model/two_link/arm.cpp has l1 theta1'' cos theta2 and a centripetal
+// term, which vanishes at rest).
+// For link 1, joint 2 turns the body beyond its tip (link 2 and the payload) relative to link 1:
+// theta2'' drives link 1's modes by rho_i theta2'' (link_modes.hpp; in the seed's move joint 2 turns
+// back what joint 1 turns, so that body's rotation, which sigma_i assumes, largely cancels).
+std::vector<Jump> accelerationJumps(const model::two_link::TwoLinkArm& arm, int link,
+                                    const std::array<JointMove, 2>& moves) {
   std::vector<Jump> jumps;
   auto add = [&](const JointMove& m, double rotation, double translation, double tipRotation) {
     const double s = m.angle < 0.0 ? -1.0 : 1.0;
@@ -101,18 +106,52 @@ double residualTipAmplitude(const model::two_link::TwoLinkArm& arm, int link, co
     add(moves[0], 1.0, arm.parameters().link1.length, 0.0);
     add(moves[1], 1.0, 0.0, 0.0);
   }
+  return jumps;
+}
+
+// sum_k (sigma_i d_k + P_i e_k + rho_i f_k) exp(-i w t_k) for mode i.
+std::complex<double> modalForcingSpectrum(const model::two_link::LinkModes& modes, int i, const std::vector<Jump>& jumps,
+                                          double w) {
+  std::complex<double> sum = 0.0;
+  for (const Jump& jump : jumps)
+    sum += (modes.rotationCoupling(i) * jump.rotation + modes.translationCoupling(i) * jump.translation +
+            modes.tipRotationCoupling(i) * jump.tipRotation) *
+           std::exp(std::complex<double>(0.0, -w * jump.time));
+  return sum;
+}
+
+}  // namespace
+
+double residualTipAmplitude(const model::two_link::TwoLinkArm& arm, int link, const std::array<JointMove, 2>& moves) {
+  const std::vector<Jump> jumps = accelerationJumps(arm, link, moves);
   const model::two_link::LinkModes& modes = arm.modes(link);
   double amplitude = 0.0;
   for (int i = 0; i < modes.count; ++i) {
     const double w = modes.frequency(i);
-    std::complex<double> sum = 0.0;
-    for (const Jump& jump : jumps)
-      sum += (modes.rotationCoupling(i) * jump.rotation + modes.translationCoupling(i) * jump.translation +
-              modes.tipRotationCoupling(i) * jump.tipRotation) *
-             std::exp(std::complex<double>(0.0, -w * jump.time));
-    amplitude += std::abs(sum) / (modes.modalMass(i) * w * w);
+    amplitude += std::abs(modalForcingSpectrum(modes, i, jumps, w)) / (modes.modalMass(i) * w * w);
   }
   return amplitude;
+}
+
+double eq62Spectrum(const model::two_link::TwoLinkArm& arm, int link, const std::array<JointMove, 2>& moves,
+                    double omega) {
+  const std::vector<Jump> jumps = accelerationJumps(arm, link, moves);
+  const model::two_link::LinkModes& modes = arm.modes(link);
+  const double c = link == 1 ? arm.parameters().link1.dampingCoefficient : arm.parameters().link2.dampingCoefficient;
+  std::complex<double> u = 0.0;  // i omega U(i omega): the jumps' spectrum through each damped mode
+  for (int i = 0; i < modes.count; ++i) {
+    const double w = modes.frequency(i), m = modes.modalMass(i);
+    u -= modalForcingSpectrum(modes, i, jumps, omega) / (m * std::complex<double>(w * w - omega * omega, omega * c / m));
+  }
+  return std::abs(u);
+}
+
+double eq62Amplitude(const model::two_link::TwoLinkArm& arm, int link, const std::array<JointMove, 2>& moves) {
+  const model::two_link::LinkModes& modes = arm.modes(link);
+  double peak = 0.0;
+  for (double w = 0.05 * modes.frequency(0); w < 3.0 * modes.frequency(modes.count - 1); w *= 1.001)
+    peak = std::max(peak, eq62Spectrum(arm, link, moves, w));
+  return peak;
 }
 
 TwoLinkComputedTorqueDesign designTwoLinkComputedTorque(const model::two_link::TwoLinkArm& arm,

@@ -63,6 +63,15 @@ struct TwoLinkComputedTorqueDesign {
 // A of link `link` (1 or 2) for the two joint moves.
 double residualTipAmplitude(const model::two_link::TwoLinkArm& arm, int link, const std::array<JointMove, 2>& moves);
 
+// Eq 62 read literally for a constant bound: L{u_max}(i w) = u_max / (i w), so the condition
+// |u_j(i w)| <= |L{u_max}(i w)| is w |U_j(i w)| <= u_max at every w, U_j the Laplace transform of the
+// tip deflection of the damped subsystem (eq 59) under the moves. eq62Spectrum is w |U_j(i w)| (m);
+// eq62Amplitude its largest value over 0.05 omega_1 <= w <= 3 omega_n (a 0.1 % grid). Not the design's
+// condition (that is residualTipAmplitude); docs/two_link.md "The seed's results" compares the two.
+double eq62Spectrum(const model::two_link::TwoLinkArm& arm, int link, const std::array<JointMove, 2>& moves,
+                    double omega);
+double eq62Amplitude(const model::two_link::TwoLinkArm& arm, int link, const std::array<JointMove, 2>& moves);
+
 // Link 1's braking first (its vibration depends on joint 1 only), then link 2's given link 1's.
 TwoLinkComputedTorqueDesign designTwoLinkComputedTorque(const model::two_link::TwoLinkArm& arm,
                                                         const TwoLinkComputedTorqueSpecification& spec);

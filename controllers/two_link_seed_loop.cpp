@@ -27,6 +27,9 @@ TwoLinkSeedTrace runTwoLinkSeedLoop(const tl::TwoLinkParameters& plant, const tl
                                     const TwoLinkSeedLoopOptions& options) {
   if (!(options.step > 0.0) || !(options.endTime >= options.step) || !std::isfinite(options.endTime))
     throw Error(ErrorCode::InvalidArgument, "runTwoLinkSeedLoop: need 0 < step <= endTime, both finite");
+  if (options.lqrOnPlantModes && (plant.formulation != tl::Formulation::Decoupled || plant.modeCount != design.modeCount))
+    throw Error(ErrorCode::InvalidArgument,
+                "runTwoLinkSeedLoop: lqrOnPlantModes needs a decoupled plant with the design's modeCount");
   const tl::TwoLinkArm arm(plant), designArm(design);
   TwoLinkComputedTorqueSpecification spec = options.move;
   spec.boundBraking = options.controller != TwoLinkSeedController::OpenLoop;
@@ -67,6 +70,13 @@ TwoLinkSeedTrace runTwoLinkSeedLoop(const tl::TwoLinkParameters& plant, const tl
       }
       for (std::size_t i = 0; i < 2; ++i) {
         const auto j = static_cast<Eigen::Index>(i);
+        if (options.lqrOnPlantModes) {
+          const Eigen::Index m = arm.modeCount(), offset = 2 + j * m;
+          for (Eigen::Index r = 0; r < m; ++r) {
+            estimate[i](2 * r) = x(offset + r);
+            estimate[i](2 * r + 1) = x(n + offset + r);
+          }
+        }
         torque(j) -= (out.lqr[i].gain * estimate[i])(0);  // eq 88
         estimate[i] =
             observer[i].A * estimate[i] +

@@ -33,6 +33,10 @@ struct TwoLinkSeedLoopOptions {
   Eigen::Vector2d proportionalGain = Eigen::Vector2d(30.0, 4.0);  // N m/rad, the scenarios' PD
   Eigen::Vector2d derivativeGain = Eigen::Vector2d(3.0, 0.4);     // N m s/rad
   TwoLinkLqrWeights weights;                                      // the LQR FMU's defaults
+  // Diagnosis only (docs/two_link.md "The seed's results"): the LQR acts on the plant's own modal
+  // coordinates instead of the observer's estimate. Decoupled plants only, where they are the
+  // subsystems' states (deviations from the static deflection); refused on the coupled formulation.
+  bool lqrOnPlantModes = false;
   double step = 1e-3;                                             // s
   double endTime = 3.0;                                           // s
   model::two_link::TwoLinkSolver solver = model::two_link::TwoLinkSolver::Exponential;  // the TwoLinkArm FMU's
