@@ -1,5 +1,7 @@
 #include "controllers/two_link_seed_figures.hpp"
 
+#include "controllers/two_link_joint_servo.hpp"
+
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
@@ -58,6 +60,51 @@ void writeNyquist(std::ostream& out, const model::two_link::TwoLinkArm& arm) {
       std::snprintf(line, sizeof line, "%d,%.8g,%.8g,%.8g\n", link, w, g.real(), g.imag());
       out << line;
     }
+  }
+}
+
+void writeEq62Spectra(std::ostream& out, const model::two_link::TwoLinkArm& arm,
+                      const TwoLinkComputedTorqueSpecification& spec) {
+  TwoLinkComputedTorqueSpecification uncontrolled = spec;
+  uncontrolled.boundBraking = false;
+  const TwoLinkComputedTorqueDesign design = designTwoLinkComputedTorque(arm, uncontrolled);
+  out << "link,frequency,spectrum,bound\n";
+  char line[160];
+  for (int link = 1; link <= 2; ++link) {
+    const model::two_link::LinkModes& modes = arm.modes(link);
+    const double top = 3.0 * modes.frequency(modes.count - 1);
+    for (int k = 0; k < 1500; ++k) {
+      const double w = 0.5 * std::pow(top / 0.5, k / 1499.0);
+      std::snprintf(line, sizeof line, "%d,%.8g,%.8g,%.8g\n", link, w, eq62Spectrum(arm, link, design.moves, w),
+                    spec.vibrationBound(link - 1));
+      out << line;
+    }
+  }
+}
+
+void writeJointServo(std::ostream& out, const model::two_link::TwoLinkArm& arm, const Eigen::Vector2d& proportionalGain,
+                     const Eigen::Vector2d& derivativeGain) {
+  out << "link,frequency,magnitude,phase\n";
+  char line[160];
+  for (int link = 1; link <= 2; ++link) {
+    const double design = 1.0 / flexibleSubsystem(arm, link).jointInertia;
+    for (int k = 0; k < 1000; ++k) {
+      const double w = std::pow(100.0, k / 999.0);
+      const std::complex<double> g =
+          jointServoBaseAcceleration(arm.parameters(), link, w, proportionalGain, derivativeGain);
+      std::snprintf(line, sizeof line, "%d,%.8g,%.8g,%.8g\n", link, w, std::abs(g) / design,
+                    std::arg(g) * 180.0 / 3.141592653589793);
+      out << line;
+    }
+  }
+}
+
+void writeFirstModes(std::ostream& out, const model::two_link::TwoLinkArm& arm) {
+  out << "link,frequency\n";
+  char line[80];
+  for (int link = 1; link <= 2; ++link) {
+    std::snprintf(line, sizeof line, "%d,%.8g\n", link, arm.modes(link).frequency(0));
+    out << line;
   }
 }
 

@@ -54,9 +54,10 @@ const char* kUsage =
     "  --csv FILE             response file (default bang_bang_response.csv)\n"
     "  --rig-gap              print the rig-gap study (issue 14, docs/rig_gap.md) as CSV and exit;\n"
     "                         32 elements unless --elements is given\n"
-    "  --two-link-seed        print the two-link arm's fit to seed 002's poles, its root loci and\n"
-    "                         Nyquist data, and the seed's numbers beside the model's, as CSV, and\n"
-    "                         exit (docs/two_link.md; runs the three scenario loops, about 30 s)\n"
+    "  --two-link-seed        print the two-link arm's fit to seed 002's poles, its root loci,\n"
+    "                         Nyquist data, eq 62's spectra, the joint servo's response and the\n"
+    "                         seed's numbers beside the model's, as CSV, and\n"
+    "                         exit (docs/two_link.md; runs the three scenario loops, under a second)\n"
     "  --help                 this text\n";
 
 double parseNumber(const char* flag, const char* text) {
@@ -173,6 +174,13 @@ int main(int argc, char** argv) {
       control::writeRootLoci(std::cout, tl::TwoLinkArm(arm), control::seedLqrWeights());
       std::cout << "# Nyquist (seed figure 5)\n";
       control::writeNyquist(std::cout, tl::TwoLinkArm(arm));
+      const control::TwoLinkSeedLoopOptions loop = control::seedLoopOptions();
+      std::cout << "# eq 62 read literally on the uncontrolled move\n";
+      control::writeEq62Spectra(std::cout, tl::TwoLinkArm(arm), loop.move);
+      std::cout << "# the joints under the scenarios' PD: base acceleration per unit torque against 1 / I_j\n";
+      control::writeJointServo(std::cout, tl::TwoLinkArm(arm), loop.proportionalGain, loop.derivativeGain);
+      std::cout << "# the links' first modes\n";
+      control::writeFirstModes(std::cout, tl::TwoLinkArm(arm));
       const control::TwoLinkSeedRuns runs = control::runTwoLinkSeedScenarios(arm);
       std::cout << "# the seed's numbers beside the model's\n";
       control::writeSeedComparison(std::cout, control::seedComparison(arm, runs));

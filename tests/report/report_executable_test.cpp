@@ -123,6 +123,10 @@ void QuickReport::thePageLinksEveryFigureAndEveryDataFile() const {
   EXPECT_NE(page.find("seed 002 figure 4"), std::string::npos);
   EXPECT_NE(page.find("seed 002 figure 5"), std::string::npos);
   EXPECT_NE(page.find("flexarm-model --two-link-seed"), std::string::npos);
+  // ... and why the seed's controllers show no effect there: eq 62 read literally, the joint servo.
+  EXPECT_NE(page.find("seed 002 eq 62"), std::string::npos);
+  for (const char* figure : {"two_link_eq62", "two_link_joint_servo"})
+    EXPECT_NE(page.find(std::string("figures/") + figure + ".png"), std::string::npos) << figure;
   for (const char* table : {"two_link_seed_fit", "two_link_seed_numbers", "two_link_seed_claims"})
     EXPECT_NE(page.find(std::string("<h3 id=\"") + table + "\">"), std::string::npos) << table;
 }

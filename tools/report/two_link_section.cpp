@@ -106,8 +106,9 @@ void addSubsystemFigures(const ReportContext& context, Section& section) {
   Figure loci{"two_link_root_loci", "Root loci of each link's flexible subsystem under the LQR weight", "seed 002 figure 4",
               "Closed-loop poles of eq 93 as mu sweeps from 1e-4 to 100 times the seed's mu = 2 per dm^2 (eta = sqrt 2 "
               "per (N m)^2), open-loop poles at the start of each locus, the seed's open-loop (crosses) and closed-loop "
-              "(squares) poles marked. The model's modes 2 and 3 lie at 167 and 536 rad/s (link 1) where the seed "
-              "has 53 and 124: no clamped-free link reaches the seed's mode ratios (docs/two_link.md).",
+              "(squares) poles marked. The model's modes 2 and 3 lie at " + cell(arm.modes(1).frequency(1), 3) + " and " +
+                  cell(arm.modes(1).frequency(2), 3) + " rad/s (link 1) where the seed has 53 and 124: no clamped "
+              "link reaches the seed's mode ratios (docs/two_link.md).",
               {kSeedCommand}, {"two_link_root_loci.csv", "two_link_seed_poles.csv"}, {}, 2, {}};
   for (int j = 1; j <= 2; ++j) {
     Panel p{"link " + std::to_string(j), "real part (1/s)", "imaginary part (rad/s)", false, false, {}};
@@ -130,6 +131,47 @@ void addSubsystemFigures(const ReportContext& context, Section& section) {
   nyquist.panels.push_back(np);
   section.figures.push_back(loci);
   section.figures.push_back(nyquist);
+
+  // Why the controllers leave the seed's effects unseen (docs/two_link.md, "The seed's results").
+  const control::TwoLinkSeedLoopOptions loop = control::seedLoopOptions();
+  {
+    std::ofstream out(context.data("two_link_eq62.csv"), std::ios::binary);
+    control::writeEq62Spectra(out, arm, loop.move);
+  }
+  {
+    std::ofstream out(context.data("two_link_joint_servo.csv"), std::ios::binary);
+    control::writeJointServo(out, arm, loop.proportionalGain, loop.derivativeGain);
+  }
+  {
+    std::ofstream out(context.data("two_link_first_modes.csv"), std::ios::binary);
+    control::writeFirstModes(out, arm);
+  }
+  Figure eq62{"two_link_eq62", "Eq 62 read literally on the uncontrolled move", "seed 002 eq 62",
+              "w |U_j(i w)| of each link's damped subsystem under the symmetric move of 30 deg in 1.18 s, against "
+              "the seed's bound u_jmax (24 mm, 8 mm): for a constant bound L{u_max}(i w) = u_max / (i w). Link 1 stays "
+              "just under its bound, link 2 is far over it near 6 rad/s, where joint 1's acceleration phase (which the "
+              "seed's procedure keeps) drives it through the elbow; no braking of either joint brings it under 8 mm.",
+              {kSeedCommand, "ctest --test-dir build -R TwoLinkEq62 -V"}, {"two_link_eq62.csv"}, {}, 2, {}};
+  Figure servo{"two_link_joint_servo", "What the LQR torque does at a joint held by the scenarios' PD", "",
+               "Base acceleration of each link per unit torque at its joint, relative to the design's 1 / I_j, under the "
+               "joint PD (30 / 3 and 4 / 0.4 N m per rad, rad/s); the design of eqs 72 and 87 assumes magnitude 1 at "
+               "phase 0. At the links' first modes (vertical lines) the phase is +88 and +70 deg: the LQR's rate "
+               "feedback no longer damps.",
+               {kSeedCommand, "ctest --test-dir build -R TwoLinkLqrServo -V"},
+               {"two_link_joint_servo.csv", "two_link_first_modes.csv"}, {}, 2, {}};
+  for (int j = 1; j <= 2; ++j) {
+    const double link = static_cast<double>(j);
+    Panel p{"link " + std::to_string(j), "frequency (rad/s)", "w |U(i w)| (mm)", true, false, {}};
+    p.series.push_back({"two_link_eq62.csv", "frequency", "spectrum", "uncontrolled move", "line", 1.0, 1e3, "link", link});
+    p.series.push_back({"two_link_eq62.csv", "frequency", "bound", "u_max", "dashed", 1.0, 1e3, "link", link});
+    eq62.panels.push_back(p);
+    Panel q{"link " + std::to_string(j), "frequency (rad/s)", "phase (deg)", true, false, {}};
+    q.series.push_back({"two_link_joint_servo.csv", "frequency", "phase", "phase", "line", 1.0, 1.0, "link", link});
+    q.series.push_back({"two_link_first_modes.csv", "frequency", "frequency", "first mode", "vlines", 1.0, 1.0, "link", link});
+    servo.panels.push_back(q);
+  }
+  section.figures.push_back(eq62);
+  section.figures.push_back(servo);
 
   const tl::SeedPoleFit fit{tl::TwoLinkParameters{}, tl::seedPoleObjective(tl::TwoLinkParameters{}), 0.0, 0,
                             tl::seedPoleResiduals(tl::TwoLinkParameters{})};
@@ -164,9 +206,13 @@ void writeSeedMarks(const ReportContext& context) {
 
 Section twoLinkSection(const ReportContext& context) {
   Section section{"two_link", "The two-link arm in the vertical plane", "", {}, {}};
+  double firstPole[2] = {0.0, 0.0};  // damped frequencies of each link's first pole, Hz
+  for (const model::two_link::SeedPoleResidual& r : model::two_link::seedPoleResiduals(model::two_link::TwoLinkParameters{}))
+    if (r.mode == 1) firstPole[r.link - 1] = r.model.imag() / (2.0 * std::numbers::pi);
   section.text = "The arm is the one fitted to the seed's open-loop poles (docs/two_link.md): the aluminium strip of "
-                 "the first two-link work with each link's stiffness and damping fitted, first modes 1.56 and 1.62 Hz "
-                 "against the seed's 1.63 and 1.60 Hz. The strip itself is the parameter set "
+                 "the first two-link work with each link's stiffness and damping fitted, first poles at " +
+                 cell(firstPole[0], 4) + " and " + cell(firstPole[1], 4) +
+                 " Hz against the seed's 1.63 and 1.60 Hz. The strip itself is the parameter set "
                  "build/scenarios/two_link_aluminium_arm.ssv.";
   addSubsystemFigures(context, section);
   writeSeedMarks(context);
@@ -190,8 +236,8 @@ Section twoLinkSection(const ReportContext& context) {
 
   Figure moves{"two_link_moves", "The seed's manoeuvre: link 1 by +30 deg, link 2 by -30 deg", "seed 002 figures 6-12",
                "Joint angles, tip deflections of both links and joint torques: 'open loop' is the rigid "
-               "feed-forward torque of a quintic path with a weak joint PD (feed-forward alone drifts under "
-               "gravity), computed torque adds the bounded braking of eq 62, LQR the per-link correction of "
+               "feed-forward torque (eq 60) of the symmetric bang-bang move in 1.18 s with a weak joint PD "
+               "(feed-forward alone drifts under gravity), computed torque adds the bounded braking of eq 62, LQR the per-link correction of "
                "eqs 87-88 with its observer (mu = 2 per dm^2, eta = sqrt 2 per (N m)^2). Crosses: the seed's "
                "printed numbers (30 deg at 1.18 s uncontrolled, at 1.72 s and 1.5 s under computed torque; the LQR's "
                "first phases, 20 deg at 0.6 s and -23.6 deg at 0.64 s). On this arm too the seed's bounds (24 mm, "
