@@ -3,10 +3,12 @@
 // acceleration per unit torque is neither the design's 1/I_j nor in phase with it
 // (controllers/two_link_joint_servo.hpp); and even fed with the plant's own modal states, on the
 // decoupled arm it was designed for, it leaves more residual vibration than the feed-forward alone.
+// And the PD cannot go: without it the target pose diverges under gravity.
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <cstdio>
@@ -158,6 +160,42 @@ TEST(TwoLinkLqrServo, InTheUnitsOfTheSeedsPrintedGainsTheLqrScenarioDoesWorse) {
   const TwoLinkSeedTrace shipped = runTwoLinkSeedLoop(tl::TwoLinkParameters{}, tl::TwoLinkParameters{}, options);
   for (int link = 0; link < 2; ++link)
     EXPECT_GT(residualTipAmplitude(lqr, link, 1.5), residualTipAmplitude(shipped, link, 1.5)) << "link " << link + 1;
+}
+
+TEST(TwoLinkLqrServo, WithoutThePdTheTargetPoseDivergesAtTheRateGravityGivesIt) {
+  // Seed 002's eq 100 drives the rigid motion with the torque alone. Above the horizontal a held
+  // torque cannot keep the arm there: linearised at (30, -30) deg, D theta'' = -dc/dtheta theta with
+  // dc/dtheta (eq 32's c) by central differences, the fastest root of det(lambda^2 D + dc/dtheta) = 0.
+  const tl::TwoLinkParameters p = decoupledFittedArm();
+  const Eigen::Vector2d target(30.0 * std::numbers::pi / 180, -30.0 * std::numbers::pi / 180);
+  const Eigen::Matrix2d d = tl::rigidTerms(p, target, Eigen::Vector2d::Zero()).inertia;
+  Eigen::Matrix2d stiffness;
+  for (int j = 0; j < 2; ++j) {
+    const Eigen::Vector2d e = 1e-6 * Eigen::Vector2d::Unit(j);
+    stiffness.col(j) = (tl::rigidTerms(p, target + e, Eigen::Vector2d::Zero()).gravity -
+                        tl::rigidTerms(p, target - e, Eigen::Vector2d::Zero()).gravity) / 2e-6;
+  }
+  const Eigen::VectorXcd roots = (-d.inverse() * stiffness).eigenvalues();  // lambda^2
+  const double rate = std::sqrt(std::max(roots(0).real(), roots(1).real()));
+  // The decoupled arm under the feed-forward alone (its rigid model is eq 33 exactly): the joints
+  // leave the target by the held torque's O(h) error, which then grows at that rate.
+  TwoLinkSeedLoopOptions options = seedLoopOptions();
+  options.controller = TwoLinkSeedController::OpenLoop;
+  options.proportionalGain.setZero();
+  options.derivativeGain.setZero();
+  options.step = 1e-4;
+  const TwoLinkSeedTrace run = runTwoLinkSeedLoop(p, tl::TwoLinkParameters{}, options);
+  auto offTarget = [&](double t) {
+    const auto k = static_cast<std::size_t>(std::llround(t / options.step));
+    return (run.theta[k] - target).norm();
+  };
+  const double measured = std::log(offTarget(2.5) / offTarget(2.0)) / 0.5;
+  std::printf("the target pose diverges at %.3f /s (e-folding %.3f s); the arm without the PD: %.3f /s, "
+              "%.4f deg off at 2 s, %.3f deg at 3 s\n",
+              rate, 1.0 / rate, measured, offTarget(2.0) * 180 / std::numbers::pi,
+              offTarget(3.0) * 180 / std::numbers::pi);
+  EXPECT_NEAR(rate, 3.40, 0.005);  // docs/two_link.md
+  EXPECT_NEAR(measured, rate, 0.03 * rate);
 }
 
 }  // namespace
