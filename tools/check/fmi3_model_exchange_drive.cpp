@@ -66,27 +66,30 @@ class Fmi3ModelExchangeCalls final : public ModelExchangeCalls {
 
   bool setPoint(double t, const double* x) override {
     channel_.progress("fmi3SetTime", t);
-    if (!session_.check(me_.setTime(instance(), t), at("fmi3SetTime", t))) return false;
+    if (!session_.checked(me_.setTime(instance(), t), [&] { return at("fmi3SetTime", t); })) return false;
     if (states_ == 0) return true;
     channel_.progress("fmi3SetContinuousStates", t);
-    return session_.check(me_.setContinuousStates(instance(), x, states_), at("fmi3SetContinuousStates", t));
+    return session_.checked(me_.setContinuousStates(instance(), x, states_),
+                            [&] { return at("fmi3SetContinuousStates", t); });
   }
 
   int derivatives(double t, double* dx) override {
     channel_.progress("fmi3GetContinuousStateDerivatives", t);
     const fmi3Status status = me_.getDerivatives(instance(), dx, states_);
     if (status == fmi3Discard) return 1;
-    return session_.check(status, at("fmi3GetContinuousStateDerivatives", t)) ? 0 : -1;
+    return session_.checked(status, [&] { return at("fmi3GetContinuousStateDerivatives", t); }) ? 0 : -1;
   }
 
   bool eventIndicators(double t, double* out) override {
     channel_.progress("fmi3GetEventIndicators", t);
-    return session_.check(me_.getEventIndicators(instance(), out, indicators_), at("fmi3GetEventIndicators", t));
+    return session_.checked(me_.getEventIndicators(instance(), out, indicators_),
+                            [&] { return at("fmi3GetEventIndicators", t); });
   }
 
   bool continuousStates(double t, double* x) override {
     channel_.progress("fmi3GetContinuousStates", t);
-    return session_.check(me_.getContinuousStates(instance(), x, states_), at("fmi3GetContinuousStates", t));
+    return session_.checked(me_.getContinuousStates(instance(), x, states_),
+                            [&] { return at("fmi3GetContinuousStates", t); });
   }
 
   bool nominals(double* nominal) override {
@@ -97,8 +100,8 @@ class Fmi3ModelExchangeCalls final : public ModelExchangeCalls {
   StepEnd completedIntegratorStep(double t) override {
     fmi3Boolean enterEventMode = fmi3False, terminate = fmi3False;
     channel_.progress("fmi3CompletedIntegratorStep", t);
-    if (!session_.check(me_.completedIntegratorStep(instance(), fmi3True, &enterEventMode, &terminate),
-                        at("fmi3CompletedIntegratorStep", t)))
+    if (!session_.checked(me_.completedIntegratorStep(instance(), fmi3True, &enterEventMode, &terminate),
+                          [&] { return at("fmi3CompletedIntegratorStep", t); }))
       return StepEnd::Stop;
     if (terminate) {
       terminated(at("fmi3CompletedIntegratorStep", t));
@@ -109,7 +112,8 @@ class Fmi3ModelExchangeCalls final : public ModelExchangeCalls {
 
   EventEnd event(double t, ModelExchangeEvent& result) override {
     channel_.progress("fmi3EnterEventMode", t);
-    if (!session_.check(f_.enterEventMode(instance()), at("fmi3EnterEventMode", t))) return EventEnd::Failed;
+    if (!session_.checked(f_.enterEventMode(instance()), [&] { return at("fmi3EnterEventMode", t); }))
+      return EventEnd::Failed;
     return iterate(t, result);
   }
 
@@ -141,7 +145,8 @@ class Fmi3ModelExchangeCalls final : public ModelExchangeCalls {
       }
     }
     channel_.progress("fmi3EnterContinuousTimeMode", t);
-    if (!session_.check(me_.enterContinuousTimeMode(instance()), at("fmi3EnterContinuousTimeMode", t)))
+    if (!session_.checked(me_.enterContinuousTimeMode(instance()),
+                          [&] { return at("fmi3EnterContinuousTimeMode", t); }))
       return EventEnd::Failed;
     return EventEnd::Continue;
   }

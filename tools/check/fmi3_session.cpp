@@ -235,7 +235,7 @@ bool Fmi3Session::setInputs() {
       case Fmi3Type::Boolean: s = f_.setBoolean(instance_, &vr, 1, static_cast<const fmi3Boolean*>(v), n); break;
       default: continue;
     }
-    if (!check(s, "fmi3Set" + std::string(md::toString(c.type)) + " '" + c.name + "'")) return false;
+    if (!checked(s, [&] { return "fmi3Set" + std::string(md::toString(c.type)) + " '" + c.name + "'"; })) return false;
   }
   return true;
 }
@@ -296,7 +296,7 @@ bool Fmi3Session::step(long k, bool noSetFMUStatePriorToCurrentPoint) {
     channel_.note("fmi3DoStep at t = " + std::to_string(t) + " returned fmi3Discard");
     return false;
   }
-  if (!check(s, "fmi3DoStep at t = " + std::to_string(t))) {
+  if (!checked(s, [&] { return "fmi3DoStep at t = " + std::to_string(t); })) {
     end_ = RunEnd::Failed;
     return false;
   }

@@ -88,6 +88,11 @@ class Fmi3Session {
 
   // Records one call's status: true for fmi3OK and fmi3Warning, else an error finding.
   bool check(fmi3Status status, const std::string& call);
+  // The same, with the call's text made only on a failure (a run makes millions of calls).
+  template <typename Describe>
+  bool checked(fmi3Status status, Describe&& describe) {
+    return status == fmi3OK || status == fmi3Warning || check(status, describe());
+  }
 
   fmi3Instance instance() const { return instance_; }
   const importer::Fmi3Functions& functions() const { return f_; }

@@ -55,8 +55,8 @@ class Fmi2ModelExchangeCalls final : public ModelExchangeCalls {
 
   bool continuousStates(double t, double* x) override {
     channel_.progress("fmi2GetContinuousStates", t);
-    return session_.check(me_.getContinuousStates(component(), x, states_),
-                          "fmi2GetContinuousStates at t = " + formatTime(t), "3.2.2");
+    return session_.checked(me_.getContinuousStates(component(), x, states_),
+                            [&] { return "fmi2GetContinuousStates at t = " + formatTime(t); }, "3.2.2");
   }
 
   bool nominals(double* nominal) override {
