@@ -133,12 +133,14 @@ double residualTipAmplitude(const model::two_link::TwoLinkArm& arm, int link, co
   return amplitude;
 }
 
-double eq62Spectrum(const model::two_link::TwoLinkArm& arm, int link, const std::array<JointMove, 2>& moves,
-                    double omega) {
-  const std::vector<Jump> jumps = accelerationJumps(arm, link, moves);
+namespace {
+
+// i omega U(i omega): the jumps' spectrum through each damped mode of link `link`.
+double eq62SpectrumOfJumps(const model::two_link::TwoLinkArm& arm, int link, const std::vector<Jump>& jumps,
+                           double omega) {
   const model::two_link::LinkModes& modes = arm.modes(link);
   const double c = link == 1 ? arm.parameters().link1.dampingCoefficient : arm.parameters().link2.dampingCoefficient;
-  std::complex<double> u = 0.0;  // i omega U(i omega): the jumps' spectrum through each damped mode
+  std::complex<double> u = 0.0;
   for (int i = 0; i < modes.count; ++i) {
     const double w = modes.frequency(i), m = modes.modalMass(i);
     u -= modalForcingSpectrum(modes, i, jumps, omega) / (m * std::complex<double>(w * w - omega * omega, omega * c / m));
@@ -146,11 +148,19 @@ double eq62Spectrum(const model::two_link::TwoLinkArm& arm, int link, const std:
   return std::abs(u);
 }
 
+}  // namespace
+
+double eq62Spectrum(const model::two_link::TwoLinkArm& arm, int link, const std::array<JointMove, 2>& moves,
+                    double omega) {
+  return eq62SpectrumOfJumps(arm, link, accelerationJumps(arm, link, moves), omega);
+}
+
 double eq62Amplitude(const model::two_link::TwoLinkArm& arm, int link, const std::array<JointMove, 2>& moves) {
+  const std::vector<Jump> jumps = accelerationJumps(arm, link, moves);
   const model::two_link::LinkModes& modes = arm.modes(link);
   double peak = 0.0;
   for (double w = 0.05 * modes.frequency(0); w < 3.0 * modes.frequency(modes.count - 1); w *= 1.001)
-    peak = std::max(peak, eq62Spectrum(arm, link, moves, w));
+    peak = std::max(peak, eq62SpectrumOfJumps(arm, link, jumps, w));
   return peak;
 }
 
